@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.25)
+project(hector VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake /usr/share/cmake/geographiclib)
+
+option(HECTOR_WERROR "Treat warnings as errors on project targets" OFF)
+option(HECTOR_BUILD_TESTS "Build the test suite" ON)
+option(HECTOR_BUILD_BENCHMARKS "Build the benchmarks" OFF)
+
+include(HectorWarnings)
+include(HectorSanitizers)
+
+find_package(fastcdr REQUIRED)
+find_package(fastrtps 2.9 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Protobuf 3.21 REQUIRED)
+find_package(spdlog 1.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(GeographicLib REQUIRED)
+if(NOT TARGET hector::geographiclib)
+  add_library(hector_geographiclib INTERFACE)
+  target_include_directories(hector_geographiclib SYSTEM INTERFACE ${GeographicLib_INCLUDE_DIRS})
+  target_link_libraries(hector_geographiclib INTERFACE ${GeographicLib_LIBRARIES})
+  add_library(hector::geographiclib ALIAS hector_geographiclib)
+endif()
+
+find_program(FASTDDSGEN fastddsgen REQUIRED)
+find_program(FASTDDS_TOOL fastdds)
+
+# Shipped runtime files live in the build tree exactly where an install puts them, so executables
+# find them relative to themselves (bin/../share/hector).
+set(HECTOR_SHARE_DIR ${PROJECT_BINARY_DIR}/share/hector)
+
+include(HectorIdl)
+include(HectorCoreRule)
+
+add_subdirectory(idl)
+add_subdirectory(services/common)
+add_subdirectory(services/config)
+add_subdirectory(services/dds)
+add_subdirectory(services/trim)
+add_subdirectory(services/engine)
+add_subdirectory(services/emissions)
+add_subdirectory(orchestrator)
+add_subdirectory(deploy)
+
+if(HECTOR_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+hector_check_core_links()
+
+install(DIRECTORY ${HECTOR_SHARE_DIR}/ DESTINATION share/hector)

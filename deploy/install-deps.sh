@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package that hector's build, tests and demo use.
+# Idempotent and non-interactive: when dpkg-query finds every package installed it does nothing
+# (no apt-get update, no network). Run as root or with sudo available.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  build-essential cmake ninja-build git pkg-config
+  # middleware: Fast DDS 2.9, Fast CDR, the IDL generator and its Java runtime, the fastdds tool
+  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools default-jre-headless
+  # numerics and models
+  libeigen3-dev libsundials-dev libgeographiclib-dev
+  # documents, logging, command line, JSON output
+  libprotobuf-dev protobuf-compiler libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev
+  # tests and benchmarks
+  libgtest-dev libgmock-dev googletest libbenchmark-dev
+  # test support: procps (pgrep/ps in tests), python3 for the JSON checks in shell tests
+  procps python3
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
+  if [[ "$status" != "install ok installed" ]]; then
+    missing+=("$p")
+  fi
+done
+
+if [[ ${#missing[@]} -eq 0 ]]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${#missing[@]} missing packages: ${missing[*]}"
+SUDO=""
+if [[ $(id -u) -ne 0 ]]; then
+  SUDO="sudo"
+fi
+export DEBIAN_FRONTEND=noninteractive
+apt_opts=(-y -q --no-install-recommends -o DPkg::Lock::Timeout=120
+  -o Dpkg::Options::=--force-confdef -o Dpkg::Options::=--force-confold)
+$SUDO apt-get -o DPkg::Lock::Timeout=120 -q update
+$SUDO apt-get install "${apt_opts[@]}" "${missing[@]}"
+echo "install-deps: done"

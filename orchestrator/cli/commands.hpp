@@ -1,0 +1,19 @@
+#pragma once
+#include <CLI/CLI.hpp>
+#include <functional>
+
+#include "hector/dds/common_flags.hpp"
+
+namespace hector::cli {
+
+/// Exit codes of `hector` (README, "Exit codes").
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitInvalid = 1;     // a document failed validation / a command failed
+inline constexpr int kExitUsage = 2;       // bad flags or configuration
+inline constexpr int kExitTimeout = 3;     // nothing answered within --timeout
+
+/// Each command registers its subcommand and sets `run` when selected.
+void AddValidateCommand(CLI::App& app, std::function<int()>& run);
+void AddNodeCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
+
+}  // namespace hector::cli

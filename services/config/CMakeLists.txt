@@ -1,0 +1,10 @@
+# hector_config: the code that sees protobuf — reads text-format documents, reports syntax errors
+# with file:line:column, and validates their semantics, reporting every violation.
+add_library(hector_config STATIC
+  src/diagnostic.cpp
+  src/document.cpp
+  src/checker.cpp
+  src/validators.cpp)
+target_include_directories(hector_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(hector_config PUBLIC hector_common hector_proto)
+hector_target_warnings(hector_config)

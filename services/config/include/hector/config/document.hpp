@@ -1,0 +1,37 @@
+#pragma once
+#include <google/protobuf/message.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "hector/config/diagnostic.hpp"
+
+namespace hector::config {
+
+/// A parsed document: the message, its type and every diagnostic (syntax or semantic).
+struct LoadedDocument {
+  std::string path;
+  std::string type_name;   // full protobuf name, e.g. hector.doc.Mission
+  std::unique_ptr<google::protobuf::Message> message;
+  Diagnostics diagnostics;
+  bool ok() const { return message != nullptr && !HasErrors(diagnostics); }
+};
+
+/// The type named by the document's `# proto-message: <Type>` line (first comment lines), or "".
+/// A bare name (Mission) means hector.doc.Mission.
+std::string ProtoMessageLine(const std::string& text);
+
+/// Reads and parses a text-format document and runs the semantic validator registered for its
+/// type. `type` overrides the `# proto-message:` line. Never throws for a bad document: every
+/// problem is a diagnostic (parsing stops at the first syntax error; semantics report all).
+LoadedDocument LoadDocument(const std::string& path, const std::optional<std::string>& type = {});
+
+/// Same on text already in memory (`path` names it in diagnostics).
+LoadedDocument ParseDocument(const std::string& path, const std::string& text,
+                             const std::optional<std::string>& type = {});
+
+/// The document types hector knows (full names).
+std::vector<std::string> KnownDocumentTypes();
+
+}  // namespace hector::config

@@ -1,0 +1,77 @@
+#pragma once
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "hector/dds/discovery_graph.hpp"
+
+namespace hector::dds {
+
+/// What identifies a hector process on the bus.
+struct ParticipantOptions {
+  int domain_id = 42;
+  std::string namespace_name = "default";   // DDS partition
+  std::string profile;                      // Fast DDS XML file; empty = localhost profile
+  std::string role;                         // trim | engine | emissions | orchestrator | cli
+  std::string instance_id;
+  std::string interface_hash;               // empty = this build's InterfaceHash()
+  /// Throws ConfigError on a domain outside 0..232 or an empty role/instance/namespace.
+  void Validate() const;
+};
+
+/// One DomainParticipant per process (RAII), created from the built-in QoS plus the user profile,
+/// with the hector identity in its name and properties, one publisher and one subscriber in the
+/// namespace partition, and a discovery graph fed by the participant listener.
+class Participant {
+ public:
+  explicit Participant(ParticipantOptions options);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
+  eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
+  const ParticipantOptions& options() const { return options_; }
+  const DiscoveryGraph& graph() const { return *graph_; }
+
+  /// Registers the type (once) and returns the topic (created once per name).
+  eprosima::fastdds::dds::Topic* GetTopic(const std::string& name,
+                                          eprosima::fastdds::dds::TypeSupport type);
+
+ private:
+  class Listener;
+  ParticipantOptions options_;
+  std::unique_ptr<DiscoveryGraph> graph_;
+  std::unique_ptr<Listener> listener_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::mutex topics_mutex_;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+};
+
+/// Topic names (v1).
+namespace topics {
+inline constexpr const char* kNodeStatus = "hector/v1/node/status";
+inline constexpr const char* kTrimRequest = "hector/v1/trim/request";
+inline constexpr const char* kTrimReply = "hector/v1/trim/reply";
+inline constexpr const char* kEngineRequest = "hector/v1/engine/request";
+inline constexpr const char* kEngineReply = "hector/v1/engine/reply";
+inline constexpr const char* kEmissionsRequest = "hector/v1/emissions/request";
+inline constexpr const char* kEmissionsReply = "hector/v1/emissions/reply";
+inline constexpr const char* kModelRequest = "hector/v1/model/request";
+inline constexpr const char* kModelReply = "hector/v1/model/reply";
+inline constexpr const char* kOrchestratorCommand = "hector/v1/orchestrator/command";
+inline constexpr const char* kOrchestratorCommandReply = "hector/v1/orchestrator/command_reply";
+inline constexpr const char* kMissionProgress = "hector/v1/mission/progress";
+inline constexpr const char* kMissionSegment = "hector/v1/mission/segment";
+}  // namespace topics
+
+}  // namespace hector::dds

@@ -1,0 +1,174 @@
+#pragma once
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "hector/common/errors.hpp"
+#include "hector/common/status.hpp"
+#include "hector/dds/convert.hpp"
+#include "hector/dds/participant.hpp"
+#include "hector/dds/profiles.hpp"
+#include "hector/dds/work_queue.hpp"
+
+namespace hector::dds {
+
+/// Counters of one request server.
+struct ServerCounters {
+  std::atomic<std::uint64_t> received{0};
+  std::atomic<std::uint64_t> dropped_not_addressed{0};
+  std::atomic<std::uint64_t> answered{0};
+  std::atomic<std::uint64_t> points{0};
+  std::atomic<std::uint64_t> write_failures{0};
+  std::atomic<std::int64_t> compute_ns{0};
+};
+
+class ServerBase {
+ public:
+  virtual ~ServerBase() = default;
+  virtual const ServerCounters& counters() const = 0;
+};
+
+/// Serves one request/reply topic pair: takes requests addressed to this instance (or to anyone),
+/// runs the handler on the process's WorkQueue, writes the reply with the request's header and a
+/// status. An exception from the handler becomes a kFailed reply, never a crash; a request whose
+/// relative timeout has passed before it is computed is answered kTimeout; a request drained at
+/// shutdown is answered kShuttingDown.
+template <class Request, class RequestPubSub, class Reply, class ReplyPubSub>
+class RequestServer final : public ServerBase {
+ public:
+  /// Fills `reply` (points, per-point status) and returns the reply status.
+  using Handler = std::function<Status(const Request&, Reply&)>;
+
+  RequestServer(Participant& participant, WorkQueue& queue, const std::string& request_topic,
+                const std::string& reply_topic, std::string instance, Handler handler)
+      : participant_(participant),
+        queue_(queue),
+        instance_(std::move(instance)),
+        handler_(std::move(handler)),
+        listener_(this) {
+    namespace fdds = eprosima::fastdds::dds;
+    auto* req_topic =
+        participant_.GetTopic(request_topic, fdds::TypeSupport(new RequestPubSub()));
+    auto* rep_topic = participant_.GetTopic(reply_topic, fdds::TypeSupport(new ReplyPubSub()));
+    writer_ = participant_.publisher()->create_datawriter_with_profile(rep_topic, kRpcWriterProfile);
+    if (writer_ == nullptr) {
+      throw ConfigError({reply_topic}, "datawriter", kRpcWriterProfile, "must be created");
+    }
+    reader_ = participant_.subscriber()->create_datareader_with_profile(
+        req_topic, kRpcReaderProfile, &listener_, fdds::StatusMask::data_available());
+    if (reader_ == nullptr) {
+      throw ConfigError({request_topic}, "datareader", kRpcReaderProfile, "must be created");
+    }
+  }
+
+  ~RequestServer() override {
+    reader_->set_listener(nullptr);
+    participant_.subscriber()->delete_datareader(reader_);
+    writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 500000000));
+    participant_.publisher()->delete_datawriter(writer_);
+  }
+
+  const ServerCounters& counters() const override { return counters_; }
+
+ private:
+  class Listener final : public eprosima::fastdds::dds::DataReaderListener {
+   public:
+    explicit Listener(RequestServer* server) : server_(server) {}
+    void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+      server_->TakeAll(reader);
+    }
+
+   private:
+    RequestServer* server_;
+  };
+
+  void TakeAll(eprosima::fastdds::dds::DataReader* reader) {
+    for (;;) {
+      auto request = std::make_shared<Request>();
+      eprosima::fastdds::dds::SampleInfo info;
+      if (reader->take_next_sample(request.get(), &info) != ReturnCode_t::RETCODE_OK) return;
+      if (!info.valid_data) continue;
+      ++counters_.received;
+      if (!IsAddressedTo(FromWire(request->header()), instance_)) {
+        ++counters_.dropped_not_addressed;
+        continue;
+      }
+      auto received_at = std::chrono::steady_clock::now();
+      queue_.Push([this, request, received_at](bool shutting_down) {
+        Serve(*request, received_at, shutting_down);
+      });
+    }
+  }
+
+  void Serve(const Request& request, std::chrono::steady_clock::time_point received_at,
+             bool shutting_down) {
+    Reply reply;
+    reply.header(ToWire(ReplyHeader{FromWire(request.header()), instance_}));
+    Status status;
+    auto timeout = std::chrono::milliseconds(request.header().timeout_ms());
+    if (shutting_down) {
+      status = {StatusCode::kShuttingDown, instance_ + " is shutting down"};
+    } else if (timeout.count() > 0 && std::chrono::steady_clock::now() - received_at > timeout) {
+      status = {StatusCode::kTimeout, "request expired in the queue of " + instance_};
+    } else {
+      auto t0 = std::chrono::steady_clock::now();
+      try {
+        status = handler_(request, reply);
+      } catch (const std::exception& e) {
+        status = {StatusCode::kFailed, std::string("server error: ") + e.what()};
+      } catch (...) {
+        status = {StatusCode::kFailed, "server error: unknown exception"};
+      }
+      counters_.compute_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                  std::chrono::steady_clock::now() - t0)
+                                  .count();
+      if constexpr (requires { request.points(); }) {
+        counters_.points += request.points().size();
+      } else {
+        counters_.points += 1;
+      }
+    }
+    reply.status(ToWire(status));
+    if (!writer_->write(&reply)) {
+      ++counters_.write_failures;
+      spdlog::error("reply write failed for request {} of client {}",
+                    request.header().request_id(), request.header().client_id());
+      return;
+    }
+    ++counters_.answered;
+  }
+
+  Participant& participant_;
+  WorkQueue& queue_;
+  std::string instance_;
+  Handler handler_;
+  Listener listener_;
+  ServerCounters counters_;
+  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+};
+
+/// Handler of a service whose physics has not landed: an empty batch is a readiness ping (kOk);
+/// any point is answered kUnavailable "model not implemented", per point and per reply.
+template <class Request, class Reply>
+std::function<Status(const Request&, Reply&)> MakeNotImplementedHandler(std::string what) {
+  return [what = std::move(what)](const Request& request, Reply& reply) -> Status {
+    if (request.points().empty()) return {StatusCode::kOk, "ready"};
+    Status unavailable{StatusCode::kUnavailable, what + " model not implemented"};
+    reply.points().resize(request.points().size());
+    for (auto& p : reply.points()) p.status(ToWire(unavailable));
+    return unavailable;
+  };
+}
+
+}  // namespace hector::dds

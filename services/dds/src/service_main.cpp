@@ -1,0 +1,98 @@
+#include "hector/dds/service_main.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <exception>
+
+#include "hector/common/errors.hpp"
+#include "hector/common/identity.hpp"
+#include "hector/common/logging.hpp"
+#include "hector/dds/common_flags.hpp"
+#include "hector/dds/node_status_publisher.hpp"
+#include "hector/dds/shutdown.hpp"
+
+namespace hector::dds {
+
+void AddCommonFlags(CLI::App& app, CommonFlags& flags) {
+  app.add_option("--domain-id", flags.domain_id, "DDS domain id (tests use 1..99)")
+      ->envname("HECTOR_DOMAIN_ID")
+      ->capture_default_str();
+  app.add_option("--namespace", flags.namespace_name, "namespace (DDS partition) of this study")
+      ->envname("HECTOR_NAMESPACE")
+      ->capture_default_str();
+  app.add_option("--profile", flags.profile,
+                 "Fast DDS XML profile (default: share/hector/profiles/localhost.xml)")
+      ->envname("HECTOR_PROFILE");
+  app.add_option("--log-level", flags.log_level,
+                 "trace|debug|info|warn|error|critical|off (logs go to stderr)")
+      ->envname("HECTOR_LOG_LEVEL")
+      ->capture_default_str();
+}
+
+int RunService(int argc, char** argv, const ServiceSpec& spec) {
+  ShutdownSignal shutdown;  // first: every later thread inherits the blocked signal mask
+  CLI::App app{spec.description, "hector-" + spec.role};
+  CommonFlags flags;
+  std::string instance_name;
+  AddCommonFlags(app, flags);
+  app.add_option("--instance-name", instance_name,
+                 "instance id (default <role>-<host>-<pid>-<start>)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  std::string instance_id = MakeInstanceId(spec.role, instance_name);
+  try {
+    SetupLogging(instance_id, flags.log_level);
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "hector-%s: %s\n", spec.role.c_str(), e.what());
+    return 2;
+  }
+
+  try {
+    ParticipantOptions options;
+    options.domain_id = flags.domain_id;
+    options.namespace_name = flags.namespace_name;
+    options.profile = flags.profile;
+    options.role = spec.role;
+    options.instance_id = instance_id;
+    Participant participant(options);
+    WorkQueue queue;
+    auto servers = spec.make_servers(participant, queue, instance_id);
+    {
+      NodeStatusPublisher status(participant, [&] {
+        NodeStatusPublisher::Load load;
+        load.load = queue.TakeLoad();
+        std::uint64_t points = 0;
+        std::int64_t ns = 0;
+        for (const auto& s : servers) {
+          load.requests_served += s->counters().answered.load();
+          points += s->counters().points.load();
+          ns += s->counters().compute_ns.load();
+        }
+        load.per_point_cost_s = points > 0 ? static_cast<double>(ns) * 1e-9 / static_cast<double>(points) : 0.0;
+        return load;
+      });
+      status.SetState(v1::kNodeReady);
+      spdlog::info("ready on domain {} namespace {} ({} request topic(s))", flags.domain_id,
+                   flags.namespace_name, servers.size());
+      shutdown.Wait();
+      spdlog::info("signal {} received: stopping", shutdown.signal_number());
+      status.SetState(v1::kNodeStopping);
+      queue.Stop();       // answers queued requests with kShuttingDown
+      servers.clear();    // readers first, writers after their acknowledgments
+    }
+  } catch (const ConfigError& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    spdlog::error("start-up failed: {}", e.what());
+    return 1;
+  }
+  spdlog::info("stopped");
+  return 0;
+}
+
+}  // namespace hector::dds

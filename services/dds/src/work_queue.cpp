@@ -1,0 +1,72 @@
+#include "hector/dds/work_queue.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <exception>
+
+namespace hector::dds {
+
+WorkQueue::WorkQueue() : load_since_(std::chrono::steady_clock::now()), thread_([this] { Run(); }) {}
+
+WorkQueue::~WorkQueue() { Stop(); }
+
+void WorkQueue::Push(Job job) {
+  std::unique_lock lock(mutex_);
+  if (stopping_) {
+    lock.unlock();
+    job(true);  // intake stopped: answer at once
+    return;
+  }
+  jobs_.push_back(std::move(job));
+  lock.unlock();
+  cv_.notify_one();
+}
+
+void WorkQueue::Stop() {
+  {
+    std::lock_guard lock(mutex_);
+    if (stopping_ && !thread_.joinable()) return;
+    stopping_ = true;
+  }
+  cv_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+double WorkQueue::TakeLoad() {
+  auto now = std::chrono::steady_clock::now();
+  auto span = std::chrono::duration_cast<std::chrono::nanoseconds>(now - load_since_).count();
+  load_since_ = now;
+  auto busy = busy_ns_.exchange(0);
+  if (span <= 0) return 0.0;
+  double load = static_cast<double>(busy) / static_cast<double>(span);
+  return load > 1.0 ? 1.0 : load;
+}
+
+void WorkQueue::Run() {
+  for (;;) {
+    Job job;
+    bool draining = false;
+    {
+      std::unique_lock lock(mutex_);
+      cv_.wait(lock, [&] { return stopping_ || !jobs_.empty(); });
+      if (jobs_.empty()) return;
+      job = std::move(jobs_.front());
+      jobs_.pop_front();
+      draining = stopping_;
+    }
+    auto t0 = std::chrono::steady_clock::now();
+    try {
+      job(draining);
+    } catch (const std::exception& e) {
+      spdlog::error("job failed: {}", e.what());
+    } catch (...) {
+      spdlog::error("job failed with an unknown exception");
+    }
+    busy_ns_ += std::chrono::duration_cast<std::chrono::nanoseconds>(
+                    std::chrono::steady_clock::now() - t0)
+                    .count();
+    ++jobs_done_;
+  }
+}
+
+}  // namespace hector::dds
