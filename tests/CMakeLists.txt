@@ -1,1 +1,67 @@
-# placeholder, replaced below
+# Test suite: labels unit | integration | validation (architecture §4).
+find_package(GTest 1.12 REQUIRED)
+include(GoogleTest)
+
+set(HECTOR_TEST_PID_DIR ${PROJECT_BINARY_DIR}/test-pids)
+file(MAKE_DIRECTORY ${HECTOR_TEST_PID_DIR})
+
+add_library(hector_test_support STATIC support/process.cpp support/include_checker.cpp)
+target_include_directories(hector_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(hector_test_support PUBLIC
+  HECTOR_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  HECTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  HECTOR_TEST_PID_DIR_DEFAULT="${HECTOR_TEST_PID_DIR}")
+hector_target_warnings(hector_test_support)
+
+# Clean-up fixture: kills every recorded child process group and removes stale shm files.
+add_test(NAME fixture.dds_cleanup
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/cleanup.sh ${HECTOR_TEST_PID_DIR})
+set_tests_properties(fixture.dds_cleanup PROPERTIES FIXTURES_CLEANUP dds LABELS "integration")
+add_test(NAME fixture.dds_setup COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/clean_shm.sh)
+set_tests_properties(fixture.dds_setup PROPERTIES FIXTURES_SETUP dds LABELS "integration")
+
+# hector_gtest(NAME LABEL [DOMAIN N] [LOCK] SOURCES... LIBS...)
+# Integration tests get a DDS domain of their own (1..99), the pid directory, a cleared Fast DDS
+# environment and the dds fixtures; LOCK serializes multi-process tests on 2 cores.
+function(hector_gtest name label)
+  cmake_parse_arguments(T "LOCK" "DOMAIN;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE hector_test_support ${T_LIBS} GTest::gtest GTest::gtest_main)
+  hector_target_warnings(${name})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 60)
+  endif()
+  # Compiled in rather than set through ENVIRONMENT (lists do not survive gtest_discover_tests);
+  # HECTOR_TEST_DOMAIN / HECTOR_TEST_PID_DIR in the environment still override them.
+  if(T_DOMAIN)
+    target_compile_definitions(${name} PRIVATE HECTOR_TEST_DOMAIN_DEFAULT=${T_DOMAIN})
+  endif()
+  set(props LABELS ${label} TIMEOUT ${T_TIMEOUT})
+  if(label STREQUAL "integration")
+    list(APPEND props FIXTURES_REQUIRED dds)
+  endif()
+  if(T_LOCK)
+    list(APPEND props RESOURCE_LOCK dds_processes)
+  endif()
+  gtest_discover_tests(${name} TEST_PREFIX "${label}." DISCOVERY_TIMEOUT 30 PROPERTIES ${props})
+endfunction()
+
+hector_gtest(status_convert_test unit SOURCES unit/status_convert_test.cpp LIBS hector_dds)
+hector_gtest(interface_lock_test unit SOURCES unit/interface_lock_test.cpp LIBS hector_common)
+hector_gtest(profiles_test unit SOURCES unit/profiles_test.cpp LIBS hector_dds)
+hector_gtest(config_errors_test unit SOURCES unit/config_errors_test.cpp LIBS hector_config)
+hector_gtest(dependency_rule_test unit SOURCES unit/dependency_rule_test.cpp)
+hector_gtest(cli_validate_test unit SOURCES unit/cli_validate_test.cpp)
+hector_gtest(services_test integration DOMAIN 11 LOCK TIMEOUT 90
+             SOURCES integration/services_test.cpp LIBS hector_dds nlohmann_json::nlohmann_json)
+
+# The CMake half of the dependency rule: a core target linking the middleware fails configure.
+add_test(NAME unit.DependencyRule.CMakeRejectsCoreLinkingMiddleware
+         COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/data/core_link_fixture
+                 -B ${CMAKE_CURRENT_BINARY_DIR}/core_link_fixture
+                 -DHECTOR_CMAKE_DIR=${PROJECT_SOURCE_DIR}/cmake)
+set_tests_properties(unit.DependencyRule.CMakeRejectsCoreLinkingMiddleware PROPERTIES
+  LABELS unit
+  PASS_REGULAR_EXPRESSION "dependency rule: core target 'bad_core' links fastrtps")
+
+# Each shipped profile is parsed by Fast DDS itself in its own process (profiles_test above).

@@ -84,11 +84,19 @@ std::vector<NodeEntry> ListNodes(Participant& participant, const NodeListOptions
     }
     // Stable when every compatible hector peer in scope has sent its status, and nothing changed
     // for the settle period.
+    // An empty picture is never "complete": discovery outliers reach 1.6 s (fastdds-notes), so
+    // with nothing found the wait runs to the timeout.
+    bool any = false;
     bool complete = true;
     for (const auto& p : participant.graph().Peers()) {
-      if (!in_scope(p) || p.Property("hector.interface_hash") != self.interface_hash) continue;
-      if (statuses.count(p.Property("hector.instance")) == 0) complete = false;
+      if (!in_scope(p)) continue;
+      any = true;
+      if (p.Property("hector.interface_hash") == self.interface_hash &&
+          statuses.count(p.Property("hector.instance")) == 0) {
+        complete = false;
+      }
     }
+    complete = complete && any;
     if (now - start >= options.min_wait && complete && now - last_change >= options.settle) break;
   }
   Drain(reader, statuses);

@@ -1,0 +1,72 @@
+#pragma once
+// Child processes for integration tests: each in its own process group with a parent-death
+// signal, its pid recorded in $HECTOR_TEST_PID_DIR so the ctest clean-up fixture kills it even
+// when ctest kills the test on timeout (architecture §4).
+#include <sys/types.h>
+
+#include <chrono>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hector::test {
+
+struct SpawnOptions {
+  std::map<std::string, std::string> env;   // added to (or overriding) the environment
+  std::string stdout_path = "/dev/null";
+  std::string stderr_path = "/dev/null";
+  std::string working_dir;                  // default: a fresh temp directory
+};
+
+class ChildProcess {
+ public:
+  static ChildProcess Spawn(const std::vector<std::string>& argv, const SpawnOptions& options = {});
+  ChildProcess() = default;
+  ChildProcess(ChildProcess&& other) noexcept;
+  ChildProcess& operator=(ChildProcess&& other) noexcept;
+  ~ChildProcess();  // SIGKILLs the whole group if still running
+
+  pid_t pid() const { return pid_; }
+  bool running();
+  void Signal(int sig) const;
+  /// Waits up to `timeout` for exit; returns the exit code (128 + signal when killed).
+  std::optional<int> WaitFor(std::chrono::milliseconds timeout);
+
+ private:
+  pid_t pid_ = -1;
+  std::optional<int> exit_code_;
+};
+
+struct CommandResult {
+  int exit_code = -1;
+  bool timed_out = false;
+  std::string out;
+  std::string err;
+};
+
+/// Runs a command to completion (killed after `timeout`), capturing stdout and stderr.
+CommandResult RunCommand(const std::vector<std::string>& argv,
+                         std::chrono::milliseconds timeout = std::chrono::seconds(30),
+                         const std::map<std::string, std::string>& env = {});
+
+/// Path of a built executable (build/bin/<name>).
+std::string BinPath(const std::string& name);
+/// Path under the source tree.
+std::string SourcePath(const std::string& relative);
+/// HECTOR_TEST_DOMAIN from the environment, else `compiled_default`; throws outside 1..99.
+int TestDomainFrom(int compiled_default);
+/// The DDS domain of this test executable (set per test target by CMake, 1..99).
+inline int TestDomain() {
+#ifdef HECTOR_TEST_DOMAIN_DEFAULT
+  return TestDomainFrom(HECTOR_TEST_DOMAIN_DEFAULT);
+#else
+  return TestDomainFrom(0);
+#endif
+}
+/// A namespace unique to this test run: t-<tag>-<pid>-<random>.
+std::string UniqueNamespace(const std::string& tag);
+/// A fresh temporary directory.
+std::string MakeTempDir();
+
+}  // namespace hector::test

@@ -1,0 +1,65 @@
+// `hector validate`: exit codes and the `file:line:column: field: message` lines on stderr.
+#include <gtest/gtest.h>
+
+#include <regex>
+#include <sstream>
+
+#include "process.hpp"
+
+namespace hector::test {
+namespace {
+
+std::vector<std::string> Lines(const std::string& s) {
+  std::vector<std::string> out;
+  std::istringstream in(s);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+TEST(CliValidate, GoodDocumentExitsZero) {
+  auto r = RunCommand({BinPath("hector"), "validate", SourcePath("tests/data/docs/good_mission.textproto")});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("ok (hector.doc.Mission)"), std::string::npos);
+}
+
+TEST(CliValidate, EveryViolationIsOneLocatedLine) {
+  auto bad = SourcePath("tests/data/docs/semantic_errors.textproto");
+  auto r = RunCommand({BinPath("hector"), "validate", bad});
+  EXPECT_EQ(r.exit_code, 1);
+  auto lines = Lines(r.err);
+  ASSERT_EQ(lines.size(), 9u) << r.err;
+  const std::regex kLine("^(.+):([0-9]+):([0-9]+): ([a-z_A-Z0-9\\[\\].]+): (.+)$");
+  for (const auto& l : lines) {
+    std::smatch m;
+    ASSERT_TRUE(std::regex_match(l, m, kLine)) << l;
+    EXPECT_EQ(m[1].str(), bad);
+  }
+  EXPECT_NE(r.out.find("9 error(s)"), std::string::npos) << r.out;
+}
+
+TEST(CliValidate, SeveralFilesAndGlobalFlagsAfterTheSubcommand) {
+  auto r = RunCommand({BinPath("hector"), "validate",
+                       SourcePath("tests/data/docs/good_mission.textproto"),
+                       SourcePath("tests/data/docs/syntax_error.textproto"), "--log-level", "warn"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("syntax_error.textproto:9:10: "), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("good_mission.textproto: ok"), std::string::npos) << r.out;
+}
+
+TEST(CliValidate, TypeFlagAndUsageErrors) {
+  auto typed = RunCommand({BinPath("hector"), "validate", "--type", "Mission",
+                           SourcePath("tests/data/docs/no_type_line.textproto")});
+  EXPECT_EQ(typed.exit_code, 1);
+  EXPECT_NE(typed.err.find(": aircraft: "), std::string::npos) << typed.err;
+  auto usage = RunCommand({BinPath("hector"), "validate"});
+  EXPECT_EQ(usage.exit_code, 2) << usage.err;
+  auto unknown = RunCommand({BinPath("hector"), "frobnicate"});
+  EXPECT_EQ(unknown.exit_code, 2);
+  auto level = RunCommand({BinPath("hector"), "--log-level", "loud", "validate",
+                           SourcePath("tests/data/docs/good_mission.textproto")});
+  EXPECT_EQ(level.exit_code, 2);
+  EXPECT_NE(level.err.find("log-level"), std::string::npos) << level.err;
+}
+
+}  // namespace
+}  // namespace hector::test
