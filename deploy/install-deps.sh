@@ -13,6 +13,8 @@ packages=(
   libeigen3-dev libsundials-dev libgeographiclib-dev
   # documents, logging, command line, JSON output
   libprotobuf-dev protobuf-compiler libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev
+  # SHA-256 of model documents (models travel by hash)
+  libssl-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   # test support: procps (pgrep/ps in tests), python3 for the JSON checks in shell tests

@@ -55,6 +55,14 @@ hector_gtest(cli_validate_test unit SOURCES unit/cli_validate_test.cpp)
 hector_gtest(services_test integration DOMAIN 11 LOCK TIMEOUT 90
              SOURCES integration/services_test.cpp LIBS hector_dds nlohmann_json::nlohmann_json)
 
+# Test-only echo service (not installed) and the request/reply runtime tests.
+add_executable(hector-test-echo support/echo_service.cpp)
+target_link_libraries(hector-test-echo PRIVATE hector_dds)
+hector_target_warnings(hector-test-echo)
+hector_gtest(rpc_test integration DOMAIN 12 LOCK TIMEOUT 120
+             SOURCES integration/rpc_test.cpp LIBS hector_dds)
+add_dependencies(rpc_test hector-test-echo)
+
 # The CMake half of the dependency rule: a core target linking the middleware fails configure.
 add_test(NAME unit.DependencyRule.CMakeRejectsCoreLinkingMiddleware
          COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/data/core_link_fixture

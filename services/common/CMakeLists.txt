@@ -7,8 +7,9 @@ add_library(hector_common STATIC
   src/logging.cpp
   src/paths.cpp
   src/identity.cpp
+  src/sha256.cpp
   ${PROJECT_BINARY_DIR}/generated/common/build_info.cpp)
 target_include_directories(hector_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(hector_common PUBLIC spdlog::spdlog Threads::Threads)
+target_link_libraries(hector_common PUBLIC spdlog::spdlog Threads::Threads PRIVATE OpenSSL::Crypto)
 hector_target_warnings(hector_common)
 hector_mark_core(hector_common)

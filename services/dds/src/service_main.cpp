@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <exception>
+#include <thread>
 
 #include "hector/common/errors.hpp"
 #include "hector/common/identity.hpp"
@@ -38,6 +39,7 @@ int RunService(int argc, char** argv, const ServiceSpec& spec) {
   AddCommonFlags(app, flags);
   app.add_option("--instance-name", instance_name,
                  "instance id (default <role>-<host>-<pid>-<start>)");
+  if (spec.add_flags) spec.add_flags(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -81,8 +83,19 @@ int RunService(int argc, char** argv, const ServiceSpec& spec) {
       shutdown.Wait();
       spdlog::info("signal {} received: stopping", shutdown.signal_number());
       status.SetState(v1::kNodeStopping);
-      queue.Stop();       // answers queued requests with kShuttingDown
-      servers.clear();    // readers first, writers after their acknowledgments
+      queue.Stop();  // answers queued requests, and any arriving from now on, kShuttingDown
+      // Grace period: clients see the `stopping` status and stop sending before the readers go,
+      // so a request they send is still answered (kShuttingDown) rather than lost.
+      std::this_thread::sleep_for(std::chrono::milliseconds(250));
+      for (const auto& s : servers) {
+        const auto& c = s->counters();
+        spdlog::info("served: received {} ({} for other replicas, {} filtered), answered {} ({} "
+                     "kShuttingDown), write failures {}",
+                     c.received.load(), c.dropped_not_addressed.load(),
+                     c.dropped_by_filter.load(), c.answered.load(), c.shutting_down.load(),
+                     c.write_failures.load());
+      }
+      servers.clear();  // readers first, writers after their acknowledgments
     }
   } catch (const ConfigError& e) {
     spdlog::error("{}", e.what());

@@ -26,7 +26,9 @@ namespace hector::dds {
 struct ServerCounters {
   std::atomic<std::uint64_t> received{0};
   std::atomic<std::uint64_t> dropped_not_addressed{0};
+  std::atomic<std::uint64_t> dropped_by_filter{0};
   std::atomic<std::uint64_t> answered{0};
+  std::atomic<std::uint64_t> shutting_down{0};   // of `answered`, answered kShuttingDown
   std::atomic<std::uint64_t> points{0};
   std::atomic<std::uint64_t> write_failures{0};
   std::atomic<std::int64_t> compute_ns{0};
@@ -80,6 +82,10 @@ class RequestServer final : public ServerBase {
 
   const ServerCounters& counters() const override { return counters_; }
 
+  /// Optional intake filter, run on the listener thread before a request is queued: a request it
+  /// rejects is neither computed nor answered (counted `dropped_by_filter`). Set before traffic.
+  void SetIntakeFilter(std::function<bool(const Request&)> accept) { accept_ = std::move(accept); }
+
  private:
   class Listener final : public eprosima::fastdds::dds::DataReaderListener {
    public:
@@ -101,6 +107,10 @@ class RequestServer final : public ServerBase {
       ++counters_.received;
       if (!IsAddressedTo(FromWire(request->header()), instance_)) {
         ++counters_.dropped_not_addressed;
+        continue;
+      }
+      if (accept_ && !accept_(*request)) {
+        ++counters_.dropped_by_filter;
         continue;
       }
       auto received_at = std::chrono::steady_clock::now();
@@ -146,12 +156,14 @@ class RequestServer final : public ServerBase {
       return;
     }
     ++counters_.answered;
+    if (status.code == StatusCode::kShuttingDown) ++counters_.shutting_down;
   }
 
   Participant& participant_;
   WorkQueue& queue_;
   std::string instance_;
   Handler handler_;
+  std::function<bool(const Request&)> accept_;
   Listener listener_;
   ServerCounters counters_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;

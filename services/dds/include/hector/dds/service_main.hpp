@@ -1,4 +1,5 @@
 #pragma once
+#include <CLI/CLI.hpp>
 #include <functional>
 #include <memory>
 #include <string>
@@ -18,6 +19,8 @@ struct ServiceSpec {
   std::function<std::vector<std::unique_ptr<ServerBase>>(Participant&, WorkQueue&,
                                                          const std::string& instance_id)>
       make_servers;
+  /// Optional extra flags of this executable (registered before parsing).
+  std::function<void(CLI::App&)> add_flags;
 };
 
 /// The whole life of a service process: flags, logging, participant, servers, NodeStatus

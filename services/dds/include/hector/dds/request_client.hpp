@@ -1,0 +1,456 @@
+#pragma once
+// The client end of hector's addressed request/reply (architecture §1): many requests in flight
+// over every live replica of a role, correlation by header, readiness ping per replica, bounded
+// retries on different replicas with backoff, per-request relative timeouts, counters.
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <future>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "hector/common/identity.hpp"
+#include "hector/common/status.hpp"
+#include "hector/dds/convert.hpp"
+#include "hector/dds/replica_set.hpp"
+#include "hector/dds/rpc_channel.hpp"
+
+namespace hector::dds {
+
+struct ClientOptions {
+  std::string role;                   // replicas of this role serve the requests
+  std::string request_topic;
+  std::string reply_topic;
+  std::string run_id;                 // empty = a fresh UUID
+  std::size_t window = 64;            // requests in flight over all replicas (<= 256, the depth)
+  std::chrono::milliseconds timeout{5000};          // per request, relative, all attempts
+  std::chrono::milliseconds attempt_timeout{0};     // 0 = timeout / max_attempts
+  std::uint32_t max_attempts = 3;     // sends per request, each to a different replica if any
+  std::chrono::milliseconds backoff{20};            // before a resend, doubled per attempt
+  std::chrono::milliseconds ping_interval{200};     // readiness ping repeat until answered
+  /// Throws ConfigError on a window outside 1..256, zero attempts or a non-positive timeout.
+  void Validate() const;
+};
+
+/// Per-client counters (monotonic).
+struct ClientCounters {
+  std::uint64_t sent = 0;            // request writes, first sends and resends
+  std::uint64_t answered = 0;        // requests completed by a reply
+  std::uint64_t resent = 0;          // resends after a time-out, a dead replica or kShuttingDown
+  std::uint64_t timed_out = 0;       // requests completed kTimeout
+  std::uint64_t failed = 0;          // requests completed kFailed (retries exhausted)
+  std::uint64_t duplicates = 0;      // replies to an already completed request (dropped)
+  std::uint64_t write_failures = 0;
+  std::uint64_t pings = 0;
+  std::map<std::string, std::uint64_t> sent_per_replica;
+  std::map<std::string, std::uint64_t> answered_per_replica;
+};
+
+template <class Reply>
+struct CallResult {
+  std::uint64_t request_id = 0;
+  Status status;                     // the reply's status, or kTimeout / kFailed / kUnavailable
+  std::optional<Reply> reply;
+  std::string server_instance;       // who answered ("" when nobody did)
+  std::uint32_t attempts = 0;
+};
+
+template <class Request, class RequestPubSub, class Reply, class ReplyPubSub>
+class RequestClient {
+ public:
+  using Result = CallResult<Reply>;
+
+  RequestClient(Participant& participant, ClientOptions options)
+      : options_(std::move(options)),
+        client_id_(RandomUuid()),
+        replicas_(participant, options_.role),
+        channel_(participant, options_.request_topic, options_.reply_topic,
+                 [this](Reply&& r) { OnReply(std::move(r)); }) {
+    options_.Validate();
+    if (options_.run_id.empty()) options_.run_id = RandomUuid();
+    if (options_.attempt_timeout.count() <= 0) {
+      options_.attempt_timeout = options_.timeout / static_cast<int>(options_.max_attempts);
+    }
+    thread_ = std::thread([this] { Run(); });
+  }
+
+  ~RequestClient() {
+    {
+      std::lock_guard lock(mutex_);
+      stop_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+    std::lock_guard lock(mutex_);
+    for (auto& [id, p] : pending_) {
+      Complete(p, {StatusCode::kFailed, "client stopped before request " + std::to_string(id) +
+                                            " was answered"});
+    }
+  }
+
+  RequestClient(const RequestClient&) = delete;
+  RequestClient& operator=(const RequestClient&) = delete;
+
+  /// Queues one request (its header is filled here) and returns its result-to-be.
+  std::future<Result> Submit(Request request) {
+    std::lock_guard lock(mutex_);
+    auto id = ++next_id_;
+    auto& p = pending_[id];
+    p.id = id;
+    p.request = std::move(request);
+    p.submitted = Clock::now();
+    p.deadline = p.submitted + options_.timeout;
+    p.not_before = p.submitted;
+    queue_.push_back(id);
+    auto f = p.promise.get_future();
+    cv_.notify_all();
+    return f;
+  }
+
+  /// Submits every request (at most `window` in flight) and waits for all; results in order.
+  std::vector<Result> Call(std::vector<Request> requests) {
+    std::vector<std::future<Result>> futures;
+    futures.reserve(requests.size());
+    for (auto& r : requests) futures.push_back(Submit(std::move(r)));
+    std::vector<Result> out;
+    out.reserve(futures.size());
+    for (auto& f : futures) out.push_back(f.get());
+    return out;
+  }
+
+  /// Blocks until at least `n` replicas answered their readiness ping, or the timeout.
+  bool WaitForReplicas(std::size_t n, std::chrono::milliseconds timeout) {
+    std::unique_lock lock(mutex_);
+    return ready_cv_.wait_for(lock, timeout, [&] { return ReadyCountLocked() >= n; });
+  }
+
+  std::vector<std::string> ReadyReplicas() const {
+    std::lock_guard lock(mutex_);
+    std::vector<std::string> out;
+    for (const auto& [id, r] : replicas_state_) {
+      if (r.ready) out.push_back(id);
+    }
+    return out;
+  }
+
+  ClientCounters counters() const {
+    std::lock_guard lock(mutex_);
+    return counters_;
+  }
+  const std::string& client_id() const { return client_id_; }
+  const ClientOptions& options() const { return options_; }
+  /// The first time each replica was seen to leave the live set (steady clock).
+  std::map<std::string, std::chrono::steady_clock::time_point> departures() const {
+    std::lock_guard lock(mutex_);
+    return departures_;
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+
+  struct Pending {
+    std::uint64_t id = 0;
+    Request request;
+    std::promise<Result> promise;
+    Clock::time_point submitted, deadline, not_before, attempt_deadline;
+    std::uint32_t attempts = 0;
+    bool in_flight = false;
+    std::string target;
+    std::vector<std::string> tried;
+    std::string last_problem;
+  };
+
+  struct ReplicaState {
+    bool ready = false;
+    std::uint64_t ping_id = 0;        // outstanding ping (0 = none)
+    Clock::time_point ping_sent{};
+    std::size_t in_flight = 0;
+  };
+
+  std::size_t ReadyCountLocked() const {
+    std::size_t n = 0;
+    for (const auto& [id, r] : replicas_state_) n += r.ready ? 1 : 0;
+    return n;
+  }
+
+  void Complete(Pending& p, Status status, std::optional<Reply> reply = std::nullopt,
+                std::string server = "") {
+    Result r;
+    r.request_id = p.id;
+    r.status = std::move(status);
+    r.reply = std::move(reply);
+    r.server_instance = std::move(server);
+    r.attempts = p.attempts;
+    p.promise.set_value(std::move(r));
+  }
+
+  void ReleaseTarget(Pending& p) {
+    if (!p.in_flight) return;
+    p.in_flight = false;
+    auto it = replicas_state_.find(p.target);
+    if (it != replicas_state_.end() && it->second.in_flight > 0) --it->second.in_flight;
+    --in_flight_;
+  }
+
+  std::string TriedList(const Pending& p) const {
+    std::string s;
+    for (const auto& t : p.tried) s += (s.empty() ? "" : ", ") + t;
+    return s.empty() ? "none" : s;
+  }
+
+  /// A failed attempt: resend (to another replica if possible) or complete the request.
+  void Retry(std::uint64_t id, Pending& p, const std::string& why, Clock::time_point now) {
+    ReleaseTarget(p);
+    p.last_problem = why;
+    if (p.attempts >= options_.max_attempts) {
+      ++counters_.failed;
+      Complete(p, {StatusCode::kFailed, "request " + std::to_string(id) + " of client " +
+                                            client_id_ + " failed after " +
+                                            std::to_string(p.attempts) + " attempt(s) on " +
+                                            TriedList(p) + ": " + why});
+      pending_.erase(id);
+      return;
+    }
+    auto backoff = options_.backoff * (1 << std::min<std::uint32_t>(p.attempts - 1, 8));
+    p.not_before = now + backoff;
+    ++counters_.resent;
+    queue_.push_front(id);
+  }
+
+  void OnReply(Reply&& reply) {
+    const auto& h = reply.header();
+    if (h.request().client_id() != client_id_) return;  // another client's reply
+    std::lock_guard lock(mutex_);
+    auto id = h.request().request_id();
+    // A readiness ping?
+    for (auto& [name, r] : replicas_state_) {
+      if (r.ping_id != 0 && r.ping_id == id) {
+        r.ping_id = 0;
+        if (!r.ready) {
+          r.ready = true;
+          ready_cv_.notify_all();
+        }
+        cv_.notify_all();
+        return;
+      }
+    }
+    auto it = pending_.find(id);
+    if (it == pending_.end()) {
+      ++counters_.duplicates;
+      return;
+    }
+    auto& p = it->second;
+    auto status = FromWire(reply.status());
+    if (status.code == StatusCode::kShuttingDown || status.code == StatusCode::kTimeout) {
+      // The replica could not compute it: another replica may (bounded by max_attempts). The
+      // request may already wait for a resend (its replica left the set before this answer).
+      bool other = false;
+      for (const auto& [name, r] : replicas_state_) other |= r.ready && name != h.server_instance();
+      if (!other && status.code == StatusCode::kShuttingDown) {
+        // Nobody else can serve it: a kShuttingDown answer is the final word.
+        ReleaseTarget(p);
+        queue_.erase(std::remove(queue_.begin(), queue_.end(), id), queue_.end());
+        ++counters_.answered;
+        ++counters_.answered_per_replica[h.server_instance()];
+        Complete(p, status, std::move(reply), h.server_instance());
+        pending_.erase(it);
+      } else if (p.in_flight && p.target == h.server_instance()) {
+        Retry(id, p, h.server_instance() + " answered " + std::string(ToString(status.code)),
+              Clock::now());
+      }
+      cv_.notify_all();
+      return;
+    }
+    ReleaseTarget(p);
+    queue_.erase(std::remove(queue_.begin(), queue_.end(), id), queue_.end());
+    ++counters_.answered;
+    ++counters_.answered_per_replica[h.server_instance()];
+    std::string server = h.server_instance();
+    Complete(p, status, std::move(reply), server);
+    pending_.erase(it);
+    cv_.notify_all();
+  }
+
+  Request MakeRequest(const Request& base, std::uint64_t id, std::uint32_t attempt,
+                      const std::string& target, Clock::time_point deadline, Clock::time_point now) {
+    Request r = base;
+    RequestHeader h;
+    h.run_id = options_.run_id;
+    h.client_id = client_id_;
+    h.request_id = id;
+    h.attempt = attempt;
+    h.target_instance = target;
+    auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now).count();
+    h.timeout_ms = static_cast<std::uint32_t>(std::max<long long>(left, 1));
+    r.header(ToWire(h));
+    return r;
+  }
+
+  /// Chooses a ready replica for `p`: untried first, then the least loaded.
+  std::optional<std::string> Choose(const Pending& p) {
+    std::optional<std::string> best;
+    std::size_t best_load = 0;
+    bool best_untried = false;
+    // Rotate the start so equal loads spread round-robin.
+    std::vector<std::string> names;
+    for (const auto& [name, r] : replicas_state_) {
+      if (r.ready) names.push_back(name);
+    }
+    if (names.empty()) return std::nullopt;
+    std::rotate(names.begin(), names.begin() + static_cast<long>(rr_++ % names.size()), names.end());
+    for (const auto& name : names) {
+      bool untried = std::find(p.tried.begin(), p.tried.end(), name) == p.tried.end();
+      auto load = replicas_state_[name].in_flight;
+      if (!best || (untried && !best_untried) || (untried == best_untried && load < best_load)) {
+        best = name;
+        best_load = load;
+        best_untried = untried;
+      }
+    }
+    return best;
+  }
+
+  void RefreshReplicasLocked(Clock::time_point now) {
+    auto live = replicas_.Poll();
+    std::set<std::string> live_set(live.begin(), live.end());
+    for (const auto& name : live) {
+      if (replicas_state_.count(name) == 0) replicas_state_[name] = ReplicaState{};
+    }
+    for (auto it = replicas_state_.begin(); it != replicas_state_.end();) {
+      if (live_set.count(it->first) != 0) {
+        ++it;
+        continue;
+      }
+      departures_.emplace(it->first, now);
+      // Every request in flight on a departed replica is resent at once.
+      std::string gone = it->first;
+      it = replicas_state_.erase(it);
+      std::vector<std::uint64_t> orphans;
+      for (auto& [id, p] : pending_) {
+        if (p.in_flight && p.target == gone) orphans.push_back(id);
+      }
+      for (auto id : orphans) {
+        auto& p = pending_[id];
+        p.in_flight = false;
+        --in_flight_;
+        Retry(id, p, gone + " left the replica set", now);
+      }
+    }
+    // Readiness pings (also proves the reply path matched, fastdds-notes #2).
+    for (auto& [name, r] : replicas_state_) {
+      if (r.ready) continue;
+      if (r.ping_id == 0 || now - r.ping_sent >= options_.ping_interval) {
+        r.ping_id = kPingIdBit | ++next_ping_;
+        r.ping_sent = now;
+        Request ping;
+        ping = MakeRequest(ping, r.ping_id, 0, name, now + options_.ping_interval, now);
+        ++counters_.pings;
+        if (!channel_.Write(ping)) ++counters_.write_failures;
+      }
+    }
+  }
+
+  void Run() {
+    std::unique_lock lock(mutex_);
+    auto last_refresh = Clock::time_point{};
+    while (!stop_) {
+      auto now = Clock::now();
+      if (now - last_refresh >= std::chrono::milliseconds(10)) {
+        RefreshReplicasLocked(now);
+        last_refresh = now;
+      }
+      // Expired attempts and requests.
+      std::vector<std::uint64_t> expired;
+      for (auto& [id, p] : pending_) {
+        if (now >= p.deadline || (p.in_flight && now >= p.attempt_deadline)) expired.push_back(id);
+      }
+      for (auto id : expired) {
+        auto& p = pending_[id];
+        if (now >= p.deadline) {
+          ReleaseTarget(p);
+          queue_.erase(std::remove(queue_.begin(), queue_.end(), id), queue_.end());
+          ++counters_.timed_out;
+          std::string why = p.attempts == 0
+                                ? "no live " + options_.role + " replica"
+                                : std::to_string(p.attempts) + " attempt(s) on " + TriedList(p);
+          Complete(p, {p.attempts == 0 ? StatusCode::kUnavailable : StatusCode::kTimeout,
+                       "request " + std::to_string(id) + " of client " + client_id_ +
+                           ": no reply within " + std::to_string(options_.timeout.count()) +
+                           " ms (" + why + ")"});
+          pending_.erase(id);
+        } else {
+          Retry(id, p, "no reply from " + p.target + " within " +
+                           std::to_string(options_.attempt_timeout.count()) + " ms", now);
+        }
+      }
+      // Send while the window has room.
+      std::size_t scanned = 0, n = queue_.size();
+      while (in_flight_ < options_.window && scanned < n && !queue_.empty()) {
+        auto id = queue_.front();
+        queue_.pop_front();
+        ++scanned;
+        auto it = pending_.find(id);
+        if (it == pending_.end()) continue;
+        auto& p = it->second;
+        if (p.in_flight) continue;
+        auto target = Choose(p);
+        if (!target || p.not_before > now) {
+          queue_.push_back(id);
+          if (!target) break;
+          continue;
+        }
+        ++p.attempts;
+        p.target = *target;
+        p.tried.push_back(*target);
+        p.attempt_deadline = std::min(p.deadline, now + options_.attempt_timeout);
+        auto r = MakeRequest(p.request, id, p.attempts - 1, *target, p.deadline, now);
+        if (!channel_.Write(r)) {
+          ++counters_.write_failures;
+          p.attempts--;
+          p.tried.pop_back();
+          p.not_before = now + options_.backoff;
+          queue_.push_back(id);
+          continue;
+        }
+        p.in_flight = true;
+        ++in_flight_;
+        ++replicas_state_[*target].in_flight;
+        ++counters_.sent;
+        ++counters_.sent_per_replica[*target];
+      }
+      cv_.wait_for(lock, std::chrono::milliseconds(2));
+    }
+  }
+
+  ClientOptions options_;
+  std::string client_id_;
+  ReplicaSet replicas_;
+  mutable std::mutex mutex_;
+  std::condition_variable cv_;
+  std::condition_variable ready_cv_;
+  std::map<std::uint64_t, Pending> pending_;
+  std::deque<std::uint64_t> queue_;
+  std::map<std::string, ReplicaState> replicas_state_;
+  std::map<std::string, Clock::time_point> departures_;
+  std::size_t in_flight_ = 0;
+  std::uint64_t next_id_ = 0;     // requests: 1, 2, 3 ... in submission order
+  std::uint64_t next_ping_ = 0;   // pings: kPingIdBit | n, a separate id space
+  static constexpr std::uint64_t kPingIdBit = 1ULL << 63;
+  std::size_t rr_ = 0;
+  ClientCounters counters_;
+  bool stop_ = false;
+  RpcChannel<Request, RequestPubSub, Reply, ReplyPubSub> channel_;
+  std::thread thread_;
+};
+
+}  // namespace hector::dds

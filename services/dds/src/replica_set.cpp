@@ -1,0 +1,57 @@
+#include "hector/dds/replica_set.hpp"
+
+#include <algorithm>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <set>
+
+#include "hector/common/errors.hpp"
+#include "hector/dds/profiles.hpp"
+#include "node_statusPubSubTypes.h"
+
+namespace hector::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+
+ReplicaSet::ReplicaSet(Participant& participant, std::string role)
+    : participant_(participant), role_(std::move(role)) {
+  auto* topic = participant_.GetTopic(topics::kNodeStatus,
+                                      fdds::TypeSupport(new v1::NodeStatusPubSubType()));
+  reader_ = participant_.subscriber()->create_datareader_with_profile(topic, kStatusReaderProfile);
+  if (reader_ == nullptr) {
+    throw ConfigError({topics::kNodeStatus}, "datareader", kStatusReaderProfile, "must be created");
+  }
+}
+
+ReplicaSet::~ReplicaSet() { participant_.subscriber()->delete_datareader(reader_); }
+
+std::vector<std::string> ReplicaSet::Poll() {
+  const auto& self = participant_.options();
+  v1::NodeStatus s;
+  fdds::SampleInfo info;
+  while (reader_->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
+    if (info.valid_data) {
+      if (s.role() != role_) continue;
+      handles_[info.instance_handle] = s.instance_id();
+      ready_[s.instance_id()] = s.state() == v1::kNodeReady &&
+                                s.interface_hash() == self.interface_hash &&
+                                s.namespace_name() == self.namespace_name &&
+                                info.instance_state == fdds::ALIVE_INSTANCE_STATE;
+    } else {
+      // Disposed or writer gone: find the instance's key and mark it not ready.
+      auto h = handles_.find(info.instance_handle);
+      if (h != handles_.end()) ready_[h->second] = false;
+    }
+  }
+  std::set<std::string> present;
+  for (const auto& p : participant_.graph().Peers()) {
+    if (p.Property("hector.role") == role_) present.insert(p.Property("hector.instance"));
+  }
+  std::vector<std::string> live;
+  for (const auto& [id, ready] : ready_) {
+    if (ready && present.count(id) != 0) live.push_back(id);
+  }
+  return live;
+}
+
+}  // namespace hector::dds

@@ -1,0 +1,275 @@
+// The request/reply runtime over replicas (issue 3): correlation with many requests in flight to
+// two replicas replying out of order, a dropped request timing out, a replica SIGKILLed mid-run,
+// SIGTERM with requests in flight, and model fetch by hash. Uses the test-only echo service.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <deque>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <thread>
+
+#include "hector/dds/model_store.hpp"
+#include "hector/dds/request_client.hpp"
+#include "process.hpp"
+#include "trim_msgsPubSubTypes.h"
+
+namespace hector::test {
+namespace {
+
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+using EchoClient = dds::RequestClient<v1::TrimRequest, v1::TrimRequestPubSubType, v1::TrimReply,
+                                      v1::TrimReplyPubSubType>;
+
+struct Bus {
+  std::string ns = UniqueNamespace("rpc");
+  std::string dir = MakeTempDir();
+  std::deque<ChildProcess> replicas;  // deque: references stay valid on push_back
+  std::vector<std::string> logs;
+
+  ChildProcess& Start(const std::string& name, std::vector<std::string> extra = {}) {
+    std::vector<std::string> argv = {BinPath("hector-test-echo"), "--domain-id",
+                                     std::to_string(TestDomain()), "--namespace", ns,
+                                     "--instance-name", name};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    SpawnOptions o;
+    o.stderr_path = dir + "/" + name + ".log";
+    o.working_dir = dir;
+    logs.push_back(o.stderr_path);
+    replicas.push_back(ChildProcess::Spawn(argv, o));
+    return replicas.back();
+  }
+  dds::ParticipantOptions Options(const std::string& who) const {
+    dds::ParticipantOptions po;
+    po.domain_id = TestDomain();
+    po.namespace_name = ns;
+    po.role = "cli";
+    po.instance_id = who + "-" + std::to_string(getpid());
+    return po;
+  }
+};
+
+dds::ClientOptions EchoOptions() {
+  dds::ClientOptions o;
+  o.role = "echo";
+  o.request_topic = "hector/v1/test/echo/request";
+  o.reply_topic = "hector/v1/test/echo/reply";
+  return o;
+}
+
+v1::TrimRequest MakeRequest(std::size_t k, std::size_t points) {
+  v1::TrimRequest r;
+  r.points().resize(points);
+  for (std::size_t i = 0; i < points; ++i) {
+    r.points()[i].airspeed_m_per_s(0.5 * static_cast<double>(k) + static_cast<double>(i));
+  }
+  return r;
+}
+
+/// The echo function: point i of request id n answers 2 * airspeed + n.
+void ExpectEcho(const v1::TrimRequest& sent, const EchoClient::Result& r) {
+  ASSERT_EQ(r.status.code, StatusCode::kOk) << r.status.message;
+  ASSERT_TRUE(r.reply.has_value());
+  EXPECT_EQ(r.reply->header().request().request_id(), r.request_id);
+  ASSERT_EQ(r.reply->points().size(), sent.points().size());
+  for (std::size_t i = 0; i < sent.points().size(); ++i) {
+    const auto& p = r.reply->points()[i];
+    EXPECT_EQ(p.total_power_W(), 2.0 * sent.points()[i].airspeed_m_per_s() +
+                                     static_cast<double>(r.request_id));
+    EXPECT_EQ(p.iterations(), i);
+  }
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Rpc, ManyInFlightToTwoReplicasOutOfOrderEachReplyMatchesItsRequest) {
+  Bus bus;
+  bus.Start("echo-a", {"--test-delay-max-ms", "4"});
+  bus.Start("echo-b", {"--test-delay-max-ms", "4"});
+  dds::Participant participant(bus.Options("client"));
+  auto o = EchoOptions();
+  o.window = 64;
+  EchoClient client(participant, o);
+  ASSERT_TRUE(client.WaitForReplicas(2, 10s));
+  std::vector<v1::TrimRequest> sent;
+  std::vector<std::future<EchoClient::Result>> futures;
+  for (std::size_t k = 0; k < 400; ++k) {
+    sent.push_back(MakeRequest(k, 1 + k % 4));
+    futures.push_back(client.Submit(sent.back()));
+  }
+  for (std::size_t k = 0; k < futures.size(); ++k) {
+    auto r = futures[k].get();
+    EXPECT_EQ(r.request_id, k + 1);
+    ExpectEcho(sent[k], r);
+  }
+  auto c = client.counters();
+  EXPECT_EQ(c.answered, 400u);
+  EXPECT_GT(c.answered_per_replica["echo-a"], 0u);
+  EXPECT_GT(c.answered_per_replica["echo-b"], 0u);
+  EXPECT_EQ(c.timed_out + c.failed, 0u);
+  std::printf("[ measured ] answered echo-a %llu, echo-b %llu, resent %llu\n",
+              static_cast<unsigned long long>(c.answered_per_replica["echo-a"]),
+              static_cast<unsigned long long>(c.answered_per_replica["echo-b"]),
+              static_cast<unsigned long long>(c.resent));
+}
+
+TEST(Rpc, DroppedRequestTimesOutWithinTimeoutPlusOneSecondOthersOk) {
+  Bus bus;
+  bus.Start("echo-drop", {"--test-drop-request", "7"});
+  dds::Participant participant(bus.Options("client"));
+  auto o = EchoOptions();
+  o.timeout = 1500ms;
+  EchoClient client(participant, o);
+  ASSERT_TRUE(client.WaitForReplicas(1, 10s));
+  std::vector<v1::TrimRequest> sent;
+  std::vector<std::future<EchoClient::Result>> futures;
+  auto t0 = Clock::now();
+  for (std::size_t k = 0; k < 20; ++k) {
+    sent.push_back(MakeRequest(k, 2));
+    futures.push_back(client.Submit(sent.back()));
+  }
+  for (std::size_t k = 0; k < futures.size(); ++k) {
+    auto r = futures[k].get();
+    if (r.request_id == 7) {
+      auto took = Clock::now() - t0;
+      EXPECT_EQ(r.status.code, StatusCode::kTimeout) << r.status.message;
+      EXPECT_NE(r.status.message.find("request 7"), std::string::npos) << r.status.message;
+      EXPECT_LE(took, o.timeout + 1s);
+      EXPECT_EQ(r.attempts, o.max_attempts);
+    } else {
+      ExpectEcho(sent[k], r);
+    }
+  }
+  EXPECT_EQ(client.counters().timed_out, 1u);
+}
+
+TEST(Rpc, SigkilledReplicaMidRunEveryRequestAnsweredExactlyOnce) {
+  Bus bus;
+  auto& victim = bus.Start("echo-victim", {"--test-crash-after", "60", "--test-delay-max-ms", "2"});
+  bus.Start("echo-survivor", {"--test-delay-max-ms", "2"});
+  dds::Participant participant(bus.Options("client"));
+  auto o = EchoOptions();
+  o.window = 64;
+  o.timeout = 20s;            // outlives the 3 s lease
+  o.attempt_timeout = 6s;     // detection comes from the replica set, not from a time-out
+  o.max_attempts = 3;
+  EchoClient client(participant, o);
+  ASSERT_TRUE(client.WaitForReplicas(2, 10s));
+  std::vector<v1::TrimRequest> sent;
+  std::vector<std::future<EchoClient::Result>> futures;
+  for (std::size_t k = 0; k < 400; ++k) {
+    sent.push_back(MakeRequest(k, 1));
+    futures.push_back(client.Submit(sent.back()));
+  }
+  auto death = victim.WaitFor(20s);
+  auto died_at = Clock::now();
+  ASSERT_TRUE(death.has_value());
+  EXPECT_EQ(*death, 128 + SIGKILL);
+  std::set<std::uint64_t> ids;
+  for (std::size_t k = 0; k < futures.size(); ++k) {
+    auto r = futures[k].get();
+    ExpectEcho(sent[k], r);
+    EXPECT_TRUE(ids.insert(r.request_id).second) << "request answered twice: " << r.request_id;
+  }
+  EXPECT_EQ(ids.size(), 400u);
+  auto c = client.counters();
+  EXPECT_EQ(c.answered, 400u);
+  EXPECT_GT(c.resent, 0u);
+  EXPECT_GT(c.answered_per_replica["echo-victim"], 0u);
+  auto departures = client.departures();
+  ASSERT_EQ(departures.count("echo-victim"), 1u);
+  auto detect = departures["echo-victim"] - died_at;
+  EXPECT_LE(detect, 4s) << "lease 3 s + 1 s";
+  std::printf("[ measured ] victim left the replica set %.2f s after SIGKILL; resent %llu, "
+              "victim answered %llu\n",
+              std::chrono::duration<double>(detect).count(),
+              static_cast<unsigned long long>(c.resent),
+              static_cast<unsigned long long>(c.answered_per_replica["echo-victim"]));
+}
+
+TEST(Rpc, SigtermWithRequestsInFlightAnswersOkOrShuttingDownAndExitsZero) {
+  Bus bus;
+  auto& replica = bus.Start("echo-term", {"--test-delay-max-ms", "10"});
+  dds::Participant participant(bus.Options("client"));
+  auto o = EchoOptions();
+  o.window = 64;
+  o.timeout = 4s;
+  EchoClient client(participant, o);
+  ASSERT_TRUE(client.WaitForReplicas(1, 10s));
+  std::vector<std::future<EchoClient::Result>> futures;
+  for (std::size_t k = 0; k < 200; ++k) futures.push_back(client.Submit(MakeRequest(k, 1)));
+  for (std::size_t k = 0; k < 100; ++k) futures[k].wait();
+  auto term_at = Clock::now();
+  replica.Signal(SIGTERM);
+  std::map<StatusCode, int> by_code;
+  int sent_not_ok = 0;
+  for (auto& f : futures) {
+    auto r = f.get();
+    ++by_code[r.status.code];
+    if (r.attempts > 0 && r.status.code != StatusCode::kOk &&
+        r.status.code != StatusCode::kShuttingDown) {
+      ++sent_not_ok;
+      ADD_FAILURE() << "a sent request ended " << ToString(r.status.code) << ": " << r.status.message;
+    }
+    // Never sent: the replica had left, nobody else serves (kUnavailable "no live echo replica").
+    if (r.attempts == 0) {
+      EXPECT_EQ(r.status.code, StatusCode::kUnavailable) << r.status.message;
+    }
+  }
+  auto code = replica.WaitFor(std::chrono::duration_cast<std::chrono::milliseconds>(
+      5s - (Clock::now() - term_at)));
+  ASSERT_TRUE(code.has_value()) << "no exit within 5 s of SIGTERM";
+  EXPECT_EQ(*code, 0);
+  EXPECT_GE(by_code[StatusCode::kOk], 100);
+  // The replica's own account: every request it received was answered, and exactly as many
+  // kShuttingDown answers reached the client as it sent.
+  auto log = ReadFile(bus.logs[0]);
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(received (\d+) \((\d+) for other replicas, (\d+) filtered\), answered (\d+) \((\d+) kShuttingDown\))"))) << log;
+  EXPECT_EQ(std::stoi(m[1]) - std::stoi(m[2]) - std::stoi(m[3]), std::stoi(m[4]));
+  EXPECT_EQ(std::stoi(m[5]), by_code[StatusCode::kShuttingDown]);
+  std::printf("[ measured ] after SIGTERM: kOk %d, kShuttingDown %d, never sent %d\n",
+              by_code[StatusCode::kOk], by_code[StatusCode::kShuttingDown],
+              by_code[StatusCode::kUnavailable]);
+  EXPECT_EQ(sent_not_ok, 0);
+}
+
+TEST(Rpc, ServiceFetchesModelByHashOnceThenServesFromCache) {
+  Bus bus;
+  dds::Participant participant(bus.Options("holder"));
+  dds::WorkQueue queue;
+  dds::ModelHolder holder(participant, queue, "holder-" + std::to_string(getpid()));
+  const std::string text = "# proto-message: hector.doc.Aircraft\nheader { kind: \"aircraft\" }\n";
+  auto ref = holder.Add("aircraft", "bo105-test", text);
+  bus.Start("echo-models");
+  EchoClient client(participant, EchoOptions());
+  ASSERT_TRUE(client.WaitForReplicas(1, 10s));
+  for (int k = 0; k < 5; ++k) {
+    auto req = MakeRequest(static_cast<std::size_t>(k), 1);
+    req.aircraft(ref);
+    auto r = client.Submit(req).get();
+    ASSERT_EQ(r.status.code, StatusCode::kOk) << r.status.message;
+    EXPECT_EQ(r.reply->points()[0].flags(), text.size());
+    EXPECT_EQ(r.status.message, "model bo105-test (1 fetch(es), " + std::to_string(k) + " hit(s))");
+  }
+  EXPECT_GE(holder.requests_served(), 1u);
+  EXPECT_LE(holder.requests_served(), 2u);  // one fetch; at most one resend of it
+
+  auto unknown = MakeRequest(0, 1);
+  v1::ModelRef missing = ref;
+  missing.sha256(std::string(64, '0'));
+  unknown.aircraft(missing);
+  auto r = client.Submit(unknown).get();
+  EXPECT_EQ(r.status.code, StatusCode::kUnknownModel) << r.status.message;
+  queue.Stop();
+}
+
+}  // namespace
+}  // namespace hector::test
