@@ -25,7 +25,8 @@ add_custom_target(update-interface-lock
 # Protobuf schema of the model and mission documents.
 set(HECTOR_PROTO_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/hector/proto/document.proto
-  ${CMAKE_CURRENT_SOURCE_DIR}/hector/proto/mission.proto)
+  ${CMAKE_CURRENT_SOURCE_DIR}/hector/proto/mission.proto
+  ${CMAKE_CURRENT_SOURCE_DIR}/hector/proto/aircraft.proto)
 add_library(hector_proto STATIC)
 set(proto_out ${PROJECT_BINARY_DIR}/generated/proto)
 file(MAKE_DIRECTORY ${proto_out})

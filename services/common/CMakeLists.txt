@@ -7,6 +7,7 @@ add_library(hector_common STATIC
   src/logging.cpp
   src/paths.cpp
   src/identity.cpp
+  src/isa.cpp
   src/sha256.cpp
   ${PROJECT_BINARY_DIR}/generated/common/build_info.cpp)
 target_include_directories(hector_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

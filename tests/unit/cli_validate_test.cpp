@@ -27,14 +27,14 @@ TEST(CliValidate, EveryViolationIsOneLocatedLine) {
   auto r = RunCommand({BinPath("hector"), "validate", bad});
   EXPECT_EQ(r.exit_code, 1);
   auto lines = Lines(r.err);
-  ASSERT_EQ(lines.size(), 9u) << r.err;
+  ASSERT_EQ(lines.size(), 10u) << r.err;
   const std::regex kLine("^(.+):([0-9]+):([0-9]+): ([a-z_A-Z0-9\\[\\].]+): (.+)$");
   for (const auto& l : lines) {
     std::smatch m;
     ASSERT_TRUE(std::regex_match(l, m, kLine)) << l;
     EXPECT_EQ(m[1].str(), bad);
   }
-  EXPECT_NE(r.out.find("9 error(s)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("10 error(s)"), std::string::npos) << r.out;
 }
 
 TEST(CliValidate, SeveralFilesAndGlobalFlagsAfterTheSubcommand) {

@@ -68,6 +68,8 @@ TEST(ConfigErrors, EverySemanticViolationIsReportedWithFieldValueAndRule) {
       {"tasks[0].ground_idle.duration_s", 11, "0", "duration_s > 0"},
       {"tasks[1].cruise.airspeed_m_per_s", 16, "-60", "0.1 <= airspeed_m_per_s <= 100"},
       {"tasks[2].element", 19, "", "must set exactly one of"},
+      // The aircraft document is resolved relative to the mission file and must load.
+      {"aircraft", 7, "\"bo105.textproto\"", "an aircraft document"},
   };
   for (const auto& e : expected) {
     const auto* d = Find(ds, e.field);

@@ -1,7 +1,14 @@
 #include "hector/config/validators.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <optional>
 #include <regex>
 
+#include "hector/common/isa.hpp"
+#include "hector/config/document.hpp"
+#include "hector/proto/aircraft.pb.h"
 #include "hector/proto/document.pb.h"
 #include "hector/proto/mission.pb.h"
 
@@ -70,7 +77,23 @@ void ValidateTask(const doc::TaskElement& t, Checker c) {
       auto s = c.Child("loiter");
       s.Check(t.loiter().has_centre(), "centre", "", "a loiter needs its centre waypoint");
       if (t.loiter().has_centre()) ValidateWaypoint(t.loiter().centre(), s.Child("centre"));
-      s.Positive("radius_m", t.loiter().radius_m());
+      const auto& l = t.loiter();
+      s.Check(l.radius_m() > 0.0 || l.turn_rate_deg_per_s() > 0.0, "radius_m", l.radius_m(),
+              "radius_m > 0 or turn_rate_deg_per_s > 0 (radius = airspeed / turn rate)");
+      s.Check(l.radius_m() >= 0.0, "radius_m", l.radius_m(), "radius_m >= 0");
+      if (l.radius_m() > 0.0 && l.turn_rate_deg_per_s() > 0.0 && l.airspeed_m_per_s() > 0.0) {
+        const double implied = l.airspeed_m_per_s() / (l.turn_rate_deg_per_s() * M_PI / 180.0);
+        s.Check(std::abs(implied / l.radius_m() - 1.0) <= 0.01, "turn_rate_deg_per_s",
+                l.turn_rate_deg_per_s(),
+                "radius_m and turn_rate_deg_per_s agree within 1 % (airspeed / turn rate = " +
+                    FormatValue(implied) + " m)");
+      }
+      if (l.has_racetrack()) {
+        auto r = s.Child("racetrack");
+        r.Positive("straight_length_m", l.racetrack().straight_length_m());
+        r.Check(l.racetrack().orientation_deg() >= 0.0 && l.racetrack().orientation_deg() < 360.0,
+                "orientation_deg", l.racetrack().orientation_deg(), "0 <= orientation_deg < 360");
+      }
       ValidateAirspeed(s, t.loiter().airspeed_m_per_s());
       s.InRange("altitude_agl_m", t.loiter().altitude_agl_m(), 0.0, 6000.0);
       s.Positive("duration_s", t.loiter().duration_s());
@@ -96,6 +119,208 @@ void ValidateTask(const doc::TaskElement& t, Checker c) {
       s.InRange("delta_kg", t.payload_change().delta_kg(), -2000.0, 2000.0);
       break;
     }
+  }
+}
+
+void ValidateAircraft(const google::protobuf::Message& message, Checker& c) {
+  const auto& a = dynamic_cast<const doc::Aircraft&>(message);
+  c.InRange("operating_mass_kg", a.operating_mass_kg(), 1.0, 100000.0);
+  c.InRange("max_takeoff_mass_kg", a.max_takeoff_mass_kg(), 1.0, 100000.0);
+  c.Check(a.max_takeoff_mass_kg() > a.operating_mass_kg(), "max_takeoff_mass_kg",
+          a.max_takeoff_mass_kg(), "max_takeoff_mass_kg > operating_mass_kg");
+  c.InRange("usable_fuel_capacity_kg", a.usable_fuel_capacity_kg(), 0.0, 100000.0);
+  c.InRange("vne_cas_m_per_s", a.vne_cas_m_per_s(), 1.0, 200.0);
+  c.InRange("vne_reduced_above_mass_kg", a.vne_reduced_above_mass_kg(), 0.0, 100000.0);
+  c.Check(a.vne_reduction_fraction() >= 0.0 && a.vne_reduction_fraction() < 1.0,
+          "vne_reduction_fraction", a.vne_reduction_fraction(), "0 <= vne_reduction_fraction < 1");
+  c.InRange("rotor_radius_m", a.rotor_radius_m(), 0.1, 50.0);
+}
+
+/// The referenced aircraft, resolved relative to the mission file; an error at `aircraft` when it
+/// does not load.
+std::optional<doc::Aircraft> LoadAircraft(const doc::Mission& m, Checker& c) {
+  if (m.aircraft().empty()) return std::nullopt;
+  const auto path = (std::filesystem::path(c.file()).parent_path() / m.aircraft()).lexically_normal();
+  auto doc = LoadDocument(path.string());
+  std::string problem;
+  if (!doc.ok()) {
+    for (const auto& d : doc.diagnostics) {
+      if (d.severity == Diagnostic::Severity::kError) {
+        problem = d.ToString();
+        break;
+      }
+    }
+  } else if (doc.type_name != doc::Aircraft::descriptor()->full_name()) {
+    problem = path.string() + " is a " + doc.type_name;
+  }
+  c.Check(problem.empty(), "aircraft", "\"" + m.aircraft() + "\"",
+          "an aircraft document (hector.doc.Aircraft, path relative to the mission file) that "
+          "loads without errors: " + problem);
+  if (!problem.empty()) return std::nullopt;
+  return dynamic_cast<const doc::Aircraft&>(*doc.message);
+}
+
+/// Checks that need the flight sequence and the aircraft: explicit zero rates with an altitude
+/// change, VNE as calibrated airspeed, AUM against MTOW, vortex-ring state in vertical descents.
+/// Heights are tracked task by task (AGL, with the ground elevation of the last waypoint).
+void ValidateFlight(const doc::Mission& m, const std::optional<doc::Aircraft>& aircraft,
+                    Checker& c) {
+  using E = doc::TaskElement;
+  const double disa = m.ambient().isa_deviation_k();
+  double agl_m = 0.0;
+  double elevation_m = m.origin().ground_elevation_m();
+  double payload_kg = m.initial_payload_kg();
+  double max_payload_kg = payload_kg;
+  std::string max_payload_field = "initial_payload_kg";
+  Checker max_payload_checker = c;
+  const double vertical_default = m.defaults().vertical_rate_m_per_s() > 0.0
+                                      ? m.defaults().vertical_rate_m_per_s()
+                                      : 1.5;
+  auto ambient_at = [&](double msl_m) {
+    return isa::AtGeometric(std::clamp(msl_m, -4000.0, 19000.0), disa);
+  };
+  // A rate explicitly 0 while the altitude changes.
+  auto rate_check = [](Checker& s, bool has_rate, double rate, double from, double to) {
+    if (has_rate && std::abs(to - from) > 1e-9) {
+      s.Check(rate > 0.0, "rate_m_per_s", rate,
+              "rate_m_per_s > 0 for an altitude change (" + FormatValue(from) + " -> " +
+                  FormatValue(to) + " m AGL); omit it for the mission default");
+    }
+  };
+  // VNE as calibrated airspeed at the lowest altitude of the element (CAS is highest there).
+  auto vne_check = [&](Checker& s, double tas, double lowest_msl_m) {
+    if (!aircraft || tas <= 0.0) return;
+    const double cas = isa::CalibratedFromTrueAirspeed_m_per_s(tas, ambient_at(lowest_msl_m));
+    const double max_aum = std::min(aircraft->max_takeoff_mass_kg(),
+                                    aircraft->operating_mass_kg() + payload_kg +
+                                        aircraft->usable_fuel_capacity_kg());
+    double vne = aircraft->vne_cas_m_per_s();
+    std::string note;
+    if (aircraft->vne_reduced_above_mass_kg() > 0.0 && max_aum > aircraft->vne_reduced_above_mass_kg()) {
+      vne *= 1.0 - aircraft->vne_reduction_fraction();
+      note = " (reduced by " + FormatValue(aircraft->vne_reduction_fraction() * 100.0) +
+             " %: the all-up mass may reach " + FormatValue(max_aum) + " kg > " +
+             FormatValue(aircraft->vne_reduced_above_mass_kg()) + " kg)";
+    }
+    s.Check(cas <= vne, "airspeed_m_per_s", tas,
+            "calibrated airspeed " + FormatValue(std::round(cas * 100.0) / 100.0) + " m/s at " +
+                FormatValue(std::round(lowest_msl_m)) + " m MSL (ISA" +
+                (disa >= 0 ? "+" : "") + FormatValue(disa) + " K) <= VNE " +
+                FormatValue(std::round(vne * 100.0) / 100.0) + " m/s CAS" + note);
+  };
+  for (int i = 0; i < m.tasks_size(); ++i) {
+    const auto& t = m.tasks(i);
+    auto tc = c.Child("tasks", i);
+    switch (t.element_case()) {
+      case E::kHover:
+        agl_m = t.hover().height_agl_m();
+        break;
+      case E::kVerticalClimb: {
+        auto s = tc.Child("vertical_climb");
+        const auto& v = t.vertical_climb();
+        rate_check(s, v.has_rate_m_per_s(), v.rate_m_per_s(), agl_m, v.target_height_agl_m());
+        agl_m = v.target_height_agl_m();
+        break;
+      }
+      case E::kVerticalDescent: {
+        auto s = tc.Child("vertical_descent");
+        const auto& v = t.vertical_descent();
+        rate_check(s, v.has_rate_m_per_s(), v.rate_m_per_s(), agl_m, v.target_height_agl_m());
+        const double rate = v.has_rate_m_per_s() ? v.rate_m_per_s() : vertical_default;
+        if (aircraft && aircraft->rotor_radius_m() > 0.0 && rate > 0.0) {
+          // Hover induced velocity vh = sqrt(W / (2 rho A)) at the lightest mass (OW + payload):
+          // the lowest vh, so the most conservative ratio. VRS onset Vd/vh ~ 0.25 (*assumed*
+          // boundary; methodology §0: 5 m/s is Vd/vh ~ 0.44, in vortex-ring state).
+          const double rho = ambient_at(elevation_m + agl_m).density_kg_per_m3;
+          const double area = M_PI * aircraft->rotor_radius_m() * aircraft->rotor_radius_m();
+          const double w = (aircraft->operating_mass_kg() + payload_kg) * isa::kGravity_m_per_s2;
+          const double vh = std::sqrt(w / (2.0 * rho * area));
+          s.Warn(rate < 0.25 * vh, "rate_m_per_s",
+                 "value " + FormatValue(rate) + " m/s is Vd/vh = " +
+                     FormatValue(std::round(rate / vh * 100.0) / 100.0) +
+                     " >= 0.25 (vh = " + FormatValue(std::round(vh * 100.0) / 100.0) +
+                     " m/s): vertical descent in vortex-ring state");
+        }
+        agl_m = v.target_height_agl_m();
+        break;
+      }
+      case E::kClimbingFlight: {
+        auto s = tc.Child("climbing_flight");
+        const auto& v = t.climbing_flight();
+        rate_check(s, v.has_rate_m_per_s(), v.rate_m_per_s(), agl_m, v.target_altitude_agl_m());
+        vne_check(s, v.airspeed_m_per_s(), elevation_m + std::min(agl_m, v.target_altitude_agl_m()));
+        agl_m = v.target_altitude_agl_m();
+        break;
+      }
+      case E::kCruise: {
+        auto s = tc.Child("cruise");
+        const double to_elev = t.cruise().to().ground_elevation_m();
+        vne_check(s, t.cruise().airspeed_m_per_s(),
+                  std::min(elevation_m, to_elev) + std::min(agl_m, t.cruise().altitude_agl_m()));
+        agl_m = t.cruise().altitude_agl_m();
+        if (t.cruise().has_to()) elevation_m = to_elev;
+        break;
+      }
+      case E::kLoiter: {
+        auto s = tc.Child("loiter");
+        const double centre_elev = t.loiter().centre().ground_elevation_m();
+        vne_check(s, t.loiter().airspeed_m_per_s(),
+                  std::min(elevation_m, centre_elev) + std::min(agl_m, t.loiter().altitude_agl_m()));
+        agl_m = t.loiter().altitude_agl_m();
+        if (t.loiter().has_centre()) elevation_m = centre_elev;
+        break;
+      }
+      case E::kDescent: {
+        auto s = tc.Child("descent");
+        const auto& v = t.descent();
+        rate_check(s, v.has_rate_m_per_s(), v.rate_m_per_s(), agl_m, v.target_altitude_agl_m());
+        vne_check(s, v.airspeed_m_per_s(), elevation_m + std::min(agl_m, v.target_altitude_agl_m()));
+        agl_m = v.target_altitude_agl_m();
+        break;
+      }
+      case E::kLanding:
+        agl_m = 0.0;
+        break;
+      case E::kPayloadChange: {
+        auto s = tc.Child("payload_change");
+        payload_kg += t.payload_change().delta_kg();
+        s.Check(payload_kg >= -1e-9, "delta_kg", t.payload_change().delta_kg(),
+                "payload in effect >= 0 (it would be " + FormatValue(payload_kg) + " kg)");
+        if (aircraft) {
+          s.Check(aircraft->operating_mass_kg() + payload_kg <= aircraft->max_takeoff_mass_kg(),
+                  "delta_kg", t.payload_change().delta_kg(),
+                  "OW " + FormatValue(aircraft->operating_mass_kg()) + " kg + payload in effect " +
+                      FormatValue(payload_kg) + " kg <= MTOW " +
+                      FormatValue(aircraft->max_takeoff_mass_kg()) + " kg");
+        }
+        if (payload_kg > max_payload_kg) {
+          max_payload_kg = payload_kg;
+          max_payload_field = "delta_kg";
+          max_payload_checker = s;
+        }
+        break;
+      }
+      case E::kGroundIdle:
+      case E::ELEMENT_NOT_SET:
+        break;
+    }
+  }
+  if (!aircraft) return;
+  const double ow = aircraft->operating_mass_kg();
+  const double mtow = aircraft->max_takeoff_mass_kg();
+  if (max_payload_field == "initial_payload_kg") {
+    c.Check(ow + m.initial_payload_kg() <= mtow, "initial_payload_kg", m.initial_payload_kg(),
+            "OW " + FormatValue(ow) + " kg + payload " + FormatValue(m.initial_payload_kg()) +
+                " kg <= MTOW " + FormatValue(mtow) + " kg");
+  }
+  const double full = aircraft->usable_fuel_capacity_kg();
+  if (ow + max_payload_kg <= mtow) {
+    max_payload_checker.Warn(
+        ow + max_payload_kg + full <= mtow, max_payload_field,
+        "OW " + FormatValue(ow) + " kg + payload " + FormatValue(max_payload_kg) +
+            " kg + full usable fuel " + FormatValue(full) + " kg > MTOW " + FormatValue(mtow) +
+            " kg: the take-off fuel is limited to " + FormatValue(mtow - ow - max_payload_kg) +
+            " kg (the fuel iteration must stay below it)");
   }
 }
 
@@ -145,6 +370,7 @@ void ValidateMission(const google::protobuf::Message& message, Checker& c) {
   if (m.has_origin()) ValidateWaypoint(m.origin(), c.Child("origin"));
   c.Check(m.tasks_size() > 0, "tasks", "0 tasks", "a mission has at least one task element");
   for (int i = 0; i < m.tasks_size(); ++i) ValidateTask(m.tasks(i), c.Child("tasks", i));
+  ValidateFlight(m, LoadAircraft(m, c), c);
 }
 
 }  // namespace
@@ -169,6 +395,8 @@ const std::map<std::string, DocumentType>& DocumentTypes() {
   static const std::map<std::string, DocumentType> kTypes = {
       {doc::Mission::descriptor()->full_name(),
        {"mission", doc::Mission::descriptor(), ValidateMission}},
+      {doc::Aircraft::descriptor()->full_name(),
+       {"aircraft", doc::Aircraft::descriptor(), ValidateAircraft}},
   };
   return kTypes;
 }

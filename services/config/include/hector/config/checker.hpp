@@ -32,6 +32,8 @@ class Checker {
 
   SourceLocation LocationOf(const std::string& field, int index = -1) const;
   std::string PathOf(const std::string& field, int index = -1) const;
+  /// The document being checked (to resolve paths relative to it).
+  const std::string& file() const { return file_; }
 
  private:
   std::string file_;
