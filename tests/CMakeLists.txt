@@ -63,6 +63,12 @@ hector_gtest(rpc_test integration DOMAIN 12 LOCK TIMEOUT 120
              SOURCES integration/rpc_test.cpp LIBS hector_dds)
 add_dependencies(rpc_test hector-test-echo)
 
+# Benchmarks: separate executables, run by hand (docs/benchmarks.md), never a ctest.
+add_executable(hector-rpc-bench bench/rpc_bench.cpp)
+target_link_libraries(hector-rpc-bench PRIVATE hector_test_support hector_dds)
+hector_target_warnings(hector-rpc-bench)
+add_dependencies(hector-rpc-bench hector-test-echo)
+
 # The CMake half of the dependency rule: a core target linking the middleware fails configure.
 add_test(NAME unit.DependencyRule.CMakeRejectsCoreLinkingMiddleware
          COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/data/core_link_fixture
@@ -73,3 +79,5 @@ set_tests_properties(unit.DependencyRule.CMakeRejectsCoreLinkingMiddleware PROPE
   PASS_REGULAR_EXPRESSION "dependency rule: core target 'bad_core' links fastrtps")
 
 # Each shipped profile is parsed by Fast DDS itself in its own process (profiles_test above).
+add_subdirectory(mission)
+add_subdirectory(topic)

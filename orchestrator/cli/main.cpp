@@ -16,7 +16,9 @@ int Main(int argc, char** argv) {
   dds::AddCommonFlags(app, flags);
   std::function<int()> run;
   cli::AddValidateCommand(app, run);
+  cli::AddMissionCommand(app, run);
   cli::AddNodeCommand(app, flags, run);
+  cli::AddTopicCommand(app, flags, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -14,6 +14,8 @@ add_library(hector_dds STATIC
   src/work_queue.cpp
   src/service_main.cpp
   src/node_lister.cpp
+  src/type_registry.cpp
+  src/topic_monitor.cpp
   src/replica_set.cpp
   src/client_options.cpp
   src/model_store.cpp

@@ -1,5 +1,7 @@
 #include "hector/dds/participant.hpp"
 
+#include <fastdds/rtps/builtin/data/ReaderProxyData.h>
+#include <fastdds/rtps/builtin/data/WriterProxyData.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
@@ -64,7 +66,109 @@ class Participant::Listener final : public fdds::DomainParticipantListener {
     }
   }
 
+  // Endpoint discovery (EDP) feeds the writer/reader part of the graph (`hector topic …`).
+  // Discovery callbacks are not governed by the status mask, so the mask rule above still holds.
+  void on_publisher_discovery(fdds::DomainParticipant* /*self*/,
+                              rtps::WriterDiscoveryInfo&& info) override {
+    const auto& data = info.info;
+    switch (info.status) {
+      case rtps::WriterDiscoveryInfo::DISCOVERED_WRITER:
+      case rtps::WriterDiscoveryInfo::CHANGED_QOS_WRITER: {
+        DiscoveredEndpoint e = Common(data.guid(), data.topicName().to_string(),
+                                      data.typeName().to_string(), data.topicKind());
+        e.kind = DiscoveredEndpoint::Kind::kWriter;
+        Qos(e, data.m_qos.m_reliability, data.m_qos.m_durability, data.m_qos.m_liveliness,
+            data.m_qos.m_partition);
+        graph_->OnEndpointDiscovered(std::move(e));
+        break;
+      }
+      case rtps::WriterDiscoveryInfo::REMOVED_WRITER:
+        graph_->OnEndpointLeft(GuidString(data.guid()));
+        break;
+      default:
+        break;
+    }
+  }
+
+  void on_subscriber_discovery(fdds::DomainParticipant* /*self*/,
+                               rtps::ReaderDiscoveryInfo&& info) override {
+    const auto& data = info.info;
+    switch (info.status) {
+      case rtps::ReaderDiscoveryInfo::DISCOVERED_READER:
+      case rtps::ReaderDiscoveryInfo::CHANGED_QOS_READER: {
+        DiscoveredEndpoint e = Common(data.guid(), data.topicName().to_string(),
+                                      data.typeName().to_string(), data.topicKind());
+        e.kind = DiscoveredEndpoint::Kind::kReader;
+        Qos(e, data.m_qos.m_reliability, data.m_qos.m_durability, data.m_qos.m_liveliness,
+            data.m_qos.m_partition);
+        graph_->OnEndpointDiscovered(std::move(e));
+        break;
+      }
+      case rtps::ReaderDiscoveryInfo::REMOVED_READER:
+        graph_->OnEndpointLeft(GuidString(data.guid()));
+        break;
+      default:
+        break;
+    }
+  }
+
  private:
+  static std::string GuidString(const rtps::GUID_t& guid) {
+    std::ostringstream s;
+    s << guid;
+    return s.str();
+  }
+
+  static DiscoveredEndpoint Common(const rtps::GUID_t& guid, std::string topic, std::string type,
+                                   rtps::TopicKind_t kind) {
+    DiscoveredEndpoint e;
+    e.guid = GuidString(guid);
+    std::ostringstream prefix;
+    prefix << guid.guidPrefix;
+    e.guid_prefix = prefix.str();
+    e.topic_name = std::move(topic);
+    e.type_name = std::move(type);
+    e.keyed = kind == rtps::WITH_KEY;
+    e.discovered_at = std::chrono::steady_clock::now();
+    return e;
+  }
+
+  static void Qos(DiscoveredEndpoint& e, const fdds::ReliabilityQosPolicy& reliability,
+                  const fdds::DurabilityQosPolicy& durability,
+                  const fdds::LivelinessQosPolicy& liveliness,
+                  const fdds::PartitionQosPolicy& partition) {
+    e.reliability = reliability.kind == fdds::RELIABLE_RELIABILITY_QOS ? "RELIABLE" : "BEST_EFFORT";
+    switch (durability.kind) {
+      case fdds::VOLATILE_DURABILITY_QOS:
+        e.durability = "VOLATILE";
+        break;
+      case fdds::TRANSIENT_LOCAL_DURABILITY_QOS:
+        e.durability = "TRANSIENT_LOCAL";
+        break;
+      case fdds::TRANSIENT_DURABILITY_QOS:
+        e.durability = "TRANSIENT";
+        break;
+      case fdds::PERSISTENT_DURABILITY_QOS:
+        e.durability = "PERSISTENT";
+        break;
+    }
+    switch (liveliness.kind) {
+      case fdds::AUTOMATIC_LIVELINESS_QOS:
+        e.liveliness = "AUTOMATIC";
+        break;
+      case fdds::MANUAL_BY_PARTICIPANT_LIVELINESS_QOS:
+        e.liveliness = "MANUAL_BY_PARTICIPANT";
+        break;
+      case fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS:
+        e.liveliness = "MANUAL_BY_TOPIC";
+        break;
+    }
+    if (liveliness.lease_duration != eprosima::fastrtps::c_TimeInfinite) {
+      e.liveliness_lease_s = liveliness.lease_duration.to_ns() * 1e-9;
+    }
+    e.partitions = partition.names();
+  }
+
   DiscoveryGraph* graph_;
 };
 
@@ -104,6 +208,11 @@ Participant::Participant(ParticipantOptions options)
   if (participant_ == nullptr) {
     throw ConfigError({options_.profile}, "participant", options_.instance_id,
                       "Fast DDS must create the participant (see the fastdds log lines)");
+  }
+  {
+    std::ostringstream self;
+    self << participant_->guid().guidPrefix;
+    graph_->SetSelf(self.str());
   }
   fdds::PublisherQos pub_qos = fdds::PUBLISHER_QOS_DEFAULT;
   pub_qos.partition().push_back(options_.namespace_name.c_str());

@@ -1,0 +1,5 @@
+# `hector topic …`: the printer registry and rate statistics (unit), the verbs against the real
+# services (integration, domain 21).
+hector_gtest(type_registry_test unit SOURCES type_registry_test.cpp LIBS hector_dds)
+hector_gtest(topic_test integration DOMAIN 21 LOCK TIMEOUT 90 SOURCES topic_test.cpp
+             LIBS hector_dds nlohmann_json::nlohmann_json)
