@@ -111,8 +111,14 @@ class RequestClient {
     p.submitted = Clock::now();
     p.deadline = p.submitted + options_.timeout;
     p.not_before = p.submitted;
-    queue_.push_back(id);
     auto f = p.promise.get_future();
+    if (queue_.empty() && in_flight_ < options_.window) {
+      // Window open and nobody waiting ahead: send from the caller's thread (one thread wake-up
+      // less per request than going through the dispatcher).
+      if (SendLocked(id, p.submitted) != SendOutcome::kSent) cv_.notify_all();  // requeued
+      return f;
+    }
+    queue_.push_back(id);
     cv_.notify_all();
     return f;
   }
@@ -360,6 +366,40 @@ class RequestClient {
     }
   }
 
+  enum class SendOutcome { kSent, kRequeued, kNoReplica, kGone };
+
+  /// Sends (or requeues) request `id`, popped from the queue by the caller.
+  SendOutcome SendLocked(std::uint64_t id, Clock::time_point now) {
+    auto it = pending_.find(id);
+    if (it == pending_.end()) return SendOutcome::kGone;
+    auto& p = it->second;
+    if (p.in_flight) return SendOutcome::kGone;
+    auto target = Choose(p);
+    if (!target || p.not_before > now) {
+      queue_.push_back(id);
+      return target ? SendOutcome::kRequeued : SendOutcome::kNoReplica;
+    }
+    ++p.attempts;
+    p.target = *target;
+    p.tried.push_back(*target);
+    p.attempt_deadline = std::min(p.deadline, now + options_.attempt_timeout);
+    auto r = MakeRequest(p.request, id, p.attempts - 1, *target, p.deadline, now);
+    if (!channel_.Write(r)) {
+      ++counters_.write_failures;
+      p.attempts--;
+      p.tried.pop_back();
+      p.not_before = now + options_.backoff;
+      queue_.push_back(id);
+      return SendOutcome::kRequeued;
+    }
+    p.in_flight = true;
+    ++in_flight_;
+    ++replicas_state_[*target].in_flight;
+    ++counters_.sent;
+    ++counters_.sent_per_replica[*target];
+    return SendOutcome::kSent;
+  }
+
   void Run() {
     std::unique_lock lock(mutex_);
     auto last_refresh = Clock::time_point{};
@@ -399,34 +439,7 @@ class RequestClient {
         auto id = queue_.front();
         queue_.pop_front();
         ++scanned;
-        auto it = pending_.find(id);
-        if (it == pending_.end()) continue;
-        auto& p = it->second;
-        if (p.in_flight) continue;
-        auto target = Choose(p);
-        if (!target || p.not_before > now) {
-          queue_.push_back(id);
-          if (!target) break;
-          continue;
-        }
-        ++p.attempts;
-        p.target = *target;
-        p.tried.push_back(*target);
-        p.attempt_deadline = std::min(p.deadline, now + options_.attempt_timeout);
-        auto r = MakeRequest(p.request, id, p.attempts - 1, *target, p.deadline, now);
-        if (!channel_.Write(r)) {
-          ++counters_.write_failures;
-          p.attempts--;
-          p.tried.pop_back();
-          p.not_before = now + options_.backoff;
-          queue_.push_back(id);
-          continue;
-        }
-        p.in_flight = true;
-        ++in_flight_;
-        ++replicas_state_[*target].in_flight;
-        ++counters_.sent;
-        ++counters_.sent_per_replica[*target];
+        if (SendLocked(id, now) == SendOutcome::kNoReplica) break;
       }
       cv_.wait_for(lock, std::chrono::milliseconds(2));
     }
