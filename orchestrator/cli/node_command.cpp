@@ -28,13 +28,8 @@ void AddNodeCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<
   list->add_flag("--all-namespaces", args->all_namespaces, "every namespace of the domain");
   list->callback([&run, &flags, args] {
     run = [&flags, args] {
-      dds::ParticipantOptions options;
-      options.domain_id = flags.domain_id;
-      options.namespace_name = flags.namespace_name;
-      options.profile = flags.profile;
-      options.role = "cli";
-      options.instance_id = MakeInstanceId("cli", "");
-      dds::Participant participant(options);
+      dds::Participant participant(
+          dds::ToParticipantOptions(flags, "cli", MakeInstanceId("cli", "")));
       dds::NodeListOptions lo;
       lo.timeout = std::chrono::milliseconds(static_cast<long>(args->timeout_s * 1000.0));
       lo.all_namespaces = args->all_namespaces;

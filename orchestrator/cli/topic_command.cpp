@@ -33,13 +33,7 @@ using Clock = std::chrono::steady_clock;
 using dds::OrderedJson;
 
 dds::ParticipantOptions CliParticipant(const dds::CommonFlags& flags) {
-  dds::ParticipantOptions options;
-  options.domain_id = flags.domain_id;
-  options.namespace_name = flags.namespace_name;
-  options.profile = flags.profile;
-  options.role = "cli";
-  options.instance_id = MakeInstanceId("cli", "");
-  return options;
+  return dds::ToParticipantOptions(flags, "cli", MakeInstanceId("cli", ""));
 }
 
 std::chrono::milliseconds Ms(double seconds) {

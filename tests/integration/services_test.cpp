@@ -17,6 +17,7 @@
 #include "hector/dds/participant.hpp"
 #include "hector/dds/profiles.hpp"
 #include "process.hpp"
+#include "service_fleet.hpp"
 #include "trim_msgsPubSubTypes.h"
 
 namespace hector::test {
@@ -24,57 +25,8 @@ namespace {
 
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
-const std::vector<std::string> kRoles = {"trim", "engine", "emissions", "orchestrator"};
-
-struct Fleet {
-  std::string ns;
-  std::string dir;
-  std::map<std::string, ChildProcess> children;
-  Clock::time_point started;
-
-  explicit Fleet(const std::string& tag) : ns(UniqueNamespace(tag)), dir(MakeTempDir()) {
-    started = Clock::now();
-    for (const auto& r : kRoles) {
-      SpawnOptions o;
-      o.stderr_path = dir + "/" + r + ".log";
-      o.working_dir = dir;
-      children.emplace(r, ChildProcess::Spawn({BinPath("hector-" + r), "--domain-id",
-                                               std::to_string(TestDomain()), "--namespace", ns,
-                                               "--log-level", "info"},
-                                              o));
-    }
-  }
-  std::vector<std::string> Cli(std::vector<std::string> args) const {
-    std::vector<std::string> v = {BinPath("hector")};
-    v.insert(v.end(), args.begin(), args.end());
-    v.insert(v.end(), {"--domain-id", std::to_string(TestDomain()), "--namespace", ns});
-    return v;
-  }
-  nlohmann::json NodeList(double timeout_s = 2.0) const {
-    auto r = RunCommand(Cli({"node", "list", "--json", "--timeout", std::to_string(timeout_s)}), 20s);
-    EXPECT_EQ(r.exit_code, 0) << r.err;
-    auto j = nlohmann::json::parse(r.out, nullptr, false);
-    EXPECT_FALSE(j.is_discarded()) << "stdout is not JSON:\n" << r.out;
-    return j;
-  }
-  /// Polls node list until every role is listed ready with the spawned pid, or the deadline.
-  nlohmann::json WaitAllReady(Clock::time_point deadline) const {
-    nlohmann::json j;
-    while (Clock::now() < deadline) {
-      j = NodeList(1.0);
-      std::set<std::string> ready;
-      for (const auto& n : j["nodes"]) {
-        auto it = children.find(n["role"].get<std::string>());
-        if (it != children.end() && n["pid"].get<long>() == it->second.pid() &&
-            n["state"] == "ready" && n["compatible"] == true && n["stale"] == false) {
-          ready.insert(it->first);
-        }
-      }
-      if (ready.size() == kRoles.size()) return j;
-    }
-    return j;
-  }
-};
+const auto& kRoles = kServiceRoles;
+using Fleet = ServiceFleet;
 
 std::set<std::string> ShmEntries() {
   std::set<std::string> s;
@@ -145,6 +97,7 @@ TEST(Services, SigkilledServiceLeavesWithinLeasePlusOneSecond) {
 
   // A fresh `hector node list` shows the three survivors and not the dead one as live.
   nlohmann::json after = fleet.NodeList(2.0);
+  ASSERT_FALSE(after.is_discarded()) << "hector node list failed or printed no JSON";
   for (const auto& n : after["nodes"]) {
     if (n["pid"].get<long>() == std::stol(victim_pid)) {
       EXPECT_TRUE(n["stale"].get<bool>()) << n.dump();

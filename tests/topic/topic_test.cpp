@@ -11,60 +11,14 @@
 #include <vector>
 
 #include "process.hpp"
+#include "service_fleet.hpp"
 
 namespace hector::test {
 namespace {
 
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
-const std::vector<std::string> kRoles = {"trim", "engine", "emissions", "orchestrator"};
-
-struct Fleet {
-  std::string ns;
-  std::string dir;
-  std::map<std::string, ChildProcess> children;
-
-  explicit Fleet(const std::string& tag) : ns(UniqueNamespace(tag)), dir(MakeTempDir()) {
-    for (const auto& r : kRoles) {
-      SpawnOptions o;
-      o.stderr_path = dir + "/" + r + ".log";
-      o.working_dir = dir;
-      children.emplace(r, ChildProcess::Spawn({BinPath("hector-" + r), "--domain-id",
-                                               std::to_string(TestDomain()), "--namespace", ns},
-                                              o));
-    }
-  }
-  std::vector<std::string> Cli(std::vector<std::string> args) const {
-    std::vector<std::string> v = {BinPath("hector")};
-    v.insert(v.end(), args.begin(), args.end());
-    v.insert(v.end(), {"--domain-id", std::to_string(TestDomain()), "--namespace", ns});
-    return v;
-  }
-  std::set<long> Pids() {
-    std::set<long> s;
-    for (auto& [r, c] : children) s.insert(c.pid());
-    return s;
-  }
-  /// Polls `hector node list` until the four services are ready (their endpoints exist by then).
-  bool WaitAllReady(std::chrono::seconds limit = 15s) {
-    auto deadline = Clock::now() + limit;
-    while (Clock::now() < deadline) {
-      auto r = RunCommand(Cli({"node", "list", "--json", "--timeout", "1"}), 20s);
-      auto j = nlohmann::json::parse(r.out, nullptr, false);
-      if (r.exit_code != 0 || j.is_discarded()) continue;
-      std::set<std::string> ready;
-      for (const auto& n : j["nodes"]) {
-        auto it = children.find(n["role"].get<std::string>());
-        if (it != children.end() && n["pid"].get<long>() == it->second.pid() &&
-            n["state"] == "ready") {
-          ready.insert(it->first);
-        }
-      }
-      if (ready.size() == kRoles.size()) return true;
-    }
-    return false;
-  }
-};
+using Fleet = ServiceFleet;
 
 std::vector<std::string> Lines(const std::string& s) {
   std::vector<std::string> out;
@@ -128,7 +82,7 @@ TEST(Topic, EchoFieldPrintsJustThatField) {
 
 TEST(Topic, HzOfFourHeartbeatsIsAboutFourHertz) {
   Fleet fleet("hz");
-  ASSERT_TRUE(fleet.WaitAllReady());
+  ASSERT_TRUE(fleet.AllReadyWithin(15s));
   auto r = RunCommand(
       fleet.Cli({"topic", "hz", "hector/v1/node/status", "--timeout", "8", "--json"}), 30s);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -151,7 +105,7 @@ TEST(Topic, HzOfFourHeartbeatsIsAboutFourHertz) {
 
 TEST(Topic, ListShowsTheV1TopicsOfTheServicesWithTheirTypes) {
   Fleet fleet("list");
-  ASSERT_TRUE(fleet.WaitAllReady());
+  ASSERT_TRUE(fleet.AllReadyWithin(15s));
   auto r = RunCommand(fleet.Cli({"topic", "list", "-t", "--json", "--timeout", "5"}), 30s);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto j = nlohmann::json::parse(r.out, nullptr, false);
@@ -192,7 +146,7 @@ TEST(Topic, ListShowsTheV1TopicsOfTheServicesWithTheirTypes) {
 
 TEST(Topic, InfoVerboseShowsTheTrimServiceAsTheReliableReader) {
   Fleet fleet("info");
-  ASSERT_TRUE(fleet.WaitAllReady());
+  ASSERT_TRUE(fleet.AllReadyWithin(15s));
   auto trim_pid = std::to_string(fleet.children.at("trim").pid());
   auto r = RunCommand(
       fleet.Cli({"topic", "info", "hector/v1/trim/request", "-v", "--timeout", "5"}), 30s);
@@ -230,7 +184,7 @@ TEST(Topic, InfoVerboseShowsTheTrimServiceAsTheReliableReader) {
 
 TEST(Topic, EchoOnATopicNobodyWritesExitsThreeWithinTheTimeout) {
   Fleet fleet("nowriter");
-  ASSERT_TRUE(fleet.WaitAllReady());  // trim's request reader exists: a reader is not a writer
+  ASSERT_TRUE(fleet.AllReadyWithin(15s));  // trim's request reader exists: a reader is not a writer
   auto started = Clock::now();
   auto r =
       RunCommand(fleet.Cli({"topic", "echo", "hector/v1/trim/request", "--timeout", "2"}), 30s);

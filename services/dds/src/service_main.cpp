@@ -31,6 +31,17 @@ void AddCommonFlags(CLI::App& app, CommonFlags& flags) {
       ->capture_default_str();
 }
 
+ParticipantOptions ToParticipantOptions(const CommonFlags& flags, std::string role,
+                                        std::string instance_id) {
+  ParticipantOptions options;
+  options.domain_id = flags.domain_id;
+  options.namespace_name = flags.namespace_name;
+  options.profile = flags.profile;
+  options.role = std::move(role);
+  options.instance_id = std::move(instance_id);
+  return options;
+}
+
 int RunService(int argc, char** argv, const ServiceSpec& spec) {
   ShutdownSignal shutdown;  // first: every later thread inherits the blocked signal mask
   CLI::App app{spec.description, "hector-" + spec.role};
@@ -54,13 +65,7 @@ int RunService(int argc, char** argv, const ServiceSpec& spec) {
   }
 
   try {
-    ParticipantOptions options;
-    options.domain_id = flags.domain_id;
-    options.namespace_name = flags.namespace_name;
-    options.profile = flags.profile;
-    options.role = spec.role;
-    options.instance_id = instance_id;
-    Participant participant(options);
+    Participant participant(ToParticipantOptions(flags, spec.role, instance_id));
     WorkQueue queue;
     auto servers = spec.make_servers(participant, queue, instance_id);
     {

@@ -2,6 +2,8 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+#include "hector/dds/participant.hpp"
+
 namespace hector::dds {
 
 /// Flags every hector executable takes (architecture §5), with HECTOR_* environment fallbacks.
@@ -15,5 +17,9 @@ struct CommonFlags {
 /// Adds --domain-id --namespace --profile --log-level to `app` (and, through fallthrough, accepts
 /// them after any subcommand).
 void AddCommonFlags(CLI::App& app, CommonFlags& flags);
+
+/// The participant identity of a process started with `flags`.
+ParticipantOptions ToParticipantOptions(const CommonFlags& flags, std::string role,
+                                        std::string instance_id);
 
 }  // namespace hector::dds
