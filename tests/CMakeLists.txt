@@ -81,3 +81,4 @@ set_tests_properties(unit.DependencyRule.CMakeRejectsCoreLinkingMiddleware PROPE
 # Each shipped profile is parsed by Fast DDS itself in its own process (profiles_test above).
 add_subdirectory(mission)
 add_subdirectory(topic)
+add_subdirectory(emissions)

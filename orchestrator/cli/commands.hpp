@@ -15,6 +15,7 @@ inline constexpr int kExitTimeout = 3;     // nothing answered within --timeout
 /// Each command registers its subcommand and sets `run` when selected.
 void AddValidateCommand(CLI::App& app, std::function<int()>& run);
 void AddMissionCommand(CLI::App& app, std::function<int()>& run);
+void AddEquilibriumCommand(CLI::App& app, std::function<int()>& run);
 void AddNodeCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
 void AddTopicCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
 

@@ -17,6 +17,7 @@ int Main(int argc, char** argv) {
   std::function<int()> run;
   cli::AddValidateCommand(app, run);
   cli::AddMissionCommand(app, run);
+  cli::AddEquilibriumCommand(app, run);
   cli::AddNodeCommand(app, flags, run);
   cli::AddTopicCommand(app, flags, run);
   try {
