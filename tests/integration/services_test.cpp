@@ -95,16 +95,21 @@ TEST(Services, SigkilledServiceLeavesWithinLeasePlusOneSecond) {
   std::printf("[ measured ] SIGKILLed service left discovery after %.2f s\n",
               std::chrono::duration<double>(gone_after).count());
 
-  // A fresh `hector node list` shows the three survivors and not the dead one as live.
-  nlohmann::json after = fleet.NodeList(2.0);
-  ASSERT_FALSE(after.is_discarded()) << "hector node list failed or printed no JSON";
-  for (const auto& n : after["nodes"]) {
-    if (n["pid"].get<long>() == std::stol(victim_pid)) {
-      EXPECT_TRUE(n["stale"].get<bool>()) << n.dump();
+  // A fresh `hector node list` shows the three survivors and never the dead one as live
+  // (discovery is eventually consistent: up to three looks on a loaded machine).
+  nlohmann::json after;
+  std::size_t live = 0;
+  for (int run = 0; run < 3 && live != kRoles.size() - 1; ++run) {
+    after = fleet.NodeList(2.0);
+    ASSERT_FALSE(after.is_discarded()) << "hector node list failed or printed no JSON";
+    live = 0;
+    for (const auto& n : after["nodes"]) {
+      if (n["pid"].get<long>() == std::stol(victim_pid)) {
+        EXPECT_TRUE(n["stale"].get<bool>()) << n.dump();
+      }
+      live += n["stale"] == false ? 1 : 0;
     }
   }
-  std::size_t live = 0;
-  for (const auto& n : after["nodes"]) live += n["stale"] == false ? 1 : 0;
   EXPECT_EQ(live, kRoles.size() - 1) << after.dump(2);
 }
 

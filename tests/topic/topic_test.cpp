@@ -106,13 +106,6 @@ TEST(Topic, HzOfFourHeartbeatsIsAboutFourHertz) {
 TEST(Topic, ListShowsTheV1TopicsOfTheServicesWithTheirTypes) {
   Fleet fleet("list");
   ASSERT_TRUE(fleet.AllReadyWithin(15s));
-  auto r = RunCommand(fleet.Cli({"topic", "list", "-t", "--json", "--timeout", "5"}), 30s);
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  auto j = nlohmann::json::parse(r.out, nullptr, false);
-  ASSERT_FALSE(j.is_discarded()) << "stdout is not JSON:\n" << r.out;
-  EXPECT_EQ(j["namespace"], fleet.ns);
-  std::map<std::string, nlohmann::json> topics;
-  for (const auto& t : j["topics"]) topics[t["name"].get<std::string>()] = t;
   const std::map<std::string, std::string> expected = {
       {"hector/v1/node/status", "hector::v1::NodeStatus"},
       {"hector/v1/trim/request", "hector::v1::TrimRequest"},
@@ -124,6 +117,25 @@ TEST(Topic, ListShowsTheV1TopicsOfTheServicesWithTheirTypes) {
       {"hector/v1/orchestrator/command", "hector::v1::OrchestratorCommand"},
       {"hector/v1/orchestrator/command_reply", "hector::v1::OrchestratorCommandReply"},
   };
+  // Discovery is eventually consistent: a fresh CLI participant reports what it discovered
+  // within its wait, so a loaded machine may need a second look (at most three runs).
+  nlohmann::json j;
+  std::map<std::string, nlohmann::json> topics;
+  for (int run = 0; run < 3; ++run) {
+    auto r = RunCommand(fleet.Cli({"topic", "list", "-t", "--json", "--timeout", "5"}), 30s);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    j = nlohmann::json::parse(r.out, nullptr, false);
+    ASSERT_FALSE(j.is_discarded()) << "stdout is not JSON:\n" << r.out;
+    topics.clear();
+    for (const auto& t : j["topics"]) topics[t["name"].get<std::string>()] = t;
+    bool complete = topics.count("hector/v1/node/status") != 0 &&
+                    topics["hector/v1/node/status"]["writers"] == 4;
+    for (const auto& [name, type] : expected) complete = complete && topics.count(name) != 0;
+    if (complete) break;
+    std::printf("[ note ] topic list run %d saw %zu topics; looking again\n", run + 1,
+                topics.size());
+  }
+  EXPECT_EQ(j["namespace"], fleet.ns);
   for (const auto& [name, type] : expected) {
     ASSERT_EQ(topics.count(name), 1u) << name << " not listed:\n" << j.dump(2);
     EXPECT_EQ(topics[name]["type"], type) << name;

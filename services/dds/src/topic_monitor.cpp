@@ -49,13 +49,19 @@ std::vector<DiscoveredEndpoint> CollectEndpoints(const Participant& participant,
   auto deadline = start + wait.timeout;
   auto last_change = start;
   auto gen = graph.EndpointGeneration();
+  auto peers_gen = graph.Generation();
   for (;;) {
     auto now = std::chrono::steady_clock::now();
     if (now >= deadline) break;
     graph.WaitForEndpointChange(gen, std::min(deadline, now + std::chrono::milliseconds(50)));
     now = std::chrono::steady_clock::now();
+    // Quiet means no endpoint and no participant appeared or left for `settle`.
     if (auto g = graph.EndpointGeneration(); g != gen) {
       gen = g;
+      last_change = now;
+    }
+    if (auto g = graph.Generation(); g != peers_gen) {
+      peers_gen = g;
       last_change = now;
     }
     // Nothing found is never "complete": discovery outliers reach 1.6 s (fastdds-notes), so with
