@@ -82,3 +82,4 @@ set_tests_properties(unit.DependencyRule.CMakeRejectsCoreLinkingMiddleware PROPE
 add_subdirectory(mission)
 add_subdirectory(topic)
 add_subdirectory(emissions)
+add_subdirectory(trim)

@@ -122,6 +122,125 @@ void ValidateTask(const doc::TaskElement& t, Checker c) {
   }
 }
 
+/// The trim-model blocks (methodology §2.2). Optional as a whole (a mission-only aircraft has
+/// none); once `main_rotor` is present every block must be. Ranges are physical plausibility
+/// bounds for a helicopter, wide enough for any real type.
+void ValidateTrimModel(const doc::Aircraft& a, Checker& c) {
+  if (!a.has_main_rotor()) return;
+  c.Check(a.has_tail_rotor(), "tail_rotor", "", "a trim model needs tail_rotor");
+  c.Check(a.has_fuselage(), "fuselage", "", "a trim model needs fuselage");
+  c.Check(a.has_horizontal_stabiliser(), "horizontal_stabiliser", "",
+          "a trim model needs horizontal_stabiliser");
+  c.Check(a.has_fin(), "fin", "", "a trim model needs fin");
+  c.Check(a.has_mass_properties(), "mass_properties", "", "a trim model needs mass_properties");
+  c.Check(a.has_power_budget(), "power_budget", "", "a trim model needs power_budget");
+  c.Check(a.has_drag_area_calibration(), "drag_area_calibration", "",
+          "a trim model declares its drag-area calibration (methodology §2.1)");
+  {
+    const auto& m = a.main_rotor();
+    auto s = c.Child("main_rotor");
+    s.InRange("blade_count", m.blade_count(), 2, 8);
+    s.InRange("chord_m", m.chord_m(), 0.01, 0.25 * a.rotor_radius_m());
+    s.InRange("twist_deg", m.twist_deg(), -20.0, 5.0);
+    s.InRange("rotor_speed_rad_per_s", m.rotor_speed_rad_per_s(), 5.0, 200.0);
+    const double tip_speed = m.rotor_speed_rad_per_s() * a.rotor_radius_m();
+    s.Check(tip_speed > 100.0 && tip_speed < 260.0, "rotor_speed_rad_per_s",
+            m.rotor_speed_rad_per_s(),
+            "tip speed rotor_speed_rad_per_s x rotor_radius_m in (100, 260) m/s (is " +
+                FormatValue(tip_speed) + ")");
+    s.InRange("lift_curve_slope_per_rad", m.lift_curve_slope_per_rad(), 4.0, 7.0);
+    s.InRange("profile_drag_delta0", m.profile_drag_delta0(), 0.004, 0.03);
+    s.InRange("profile_drag_delta2", m.profile_drag_delta2(), 0.0, 200.0);
+    s.Positive("flap_inertia_kg_m2", m.flap_inertia_kg_m2());
+    s.InRange("hub_stiffness_n_m_per_rad", m.hub_stiffness_n_m_per_rad(), 0.0, 1.0e7);
+    if (m.flap_inertia_kg_m2() > 0.0) {
+      const double ratio = 1.0 + m.hub_stiffness_n_m_per_rad() /
+                                     (m.flap_inertia_kg_m2() * m.rotor_speed_rad_per_s() *
+                                      m.rotor_speed_rad_per_s());
+      s.Check(ratio < 2.0, "hub_stiffness_n_m_per_rad", m.hub_stiffness_n_m_per_rad(),
+              "flap frequency ratio squared 1 + K_beta / (I_beta Omega^2) < 2 (is " +
+                  FormatValue(ratio) + ")");
+    }
+    s.InRange("shaft_tilt_forward_deg", m.shaft_tilt_forward_deg(), -5.0, 15.0);
+    s.InRange("hub_above_cg_m", m.hub_above_cg_m(), 0.0, 5.0);
+    s.InRange("hub_aft_of_cg_m", m.hub_aft_of_cg_m(), -1.0, 1.0);
+    s.InRange("hub_height_above_skids_m", m.hub_height_above_skids_m(), 0.5, 10.0);
+    s.InRange("download_fraction", m.download_fraction(), 0.0, 0.15);
+    s.InRange("download_clear_skew_deg", m.download_clear_skew_deg(), 5.0, 90.0);
+    s.InRange("drag_divergence_mach", m.drag_divergence_mach(), 0.5, 0.95);
+    s.InRange("drag_rise_coefficient", m.drag_rise_coefficient(), 0.0, 100.0);
+    s.InRange("drag_rise_exponent", m.drag_rise_exponent(), 1.0, 6.0);
+    s.InRange("stall_angle_deg", m.stall_angle_deg(), 8.0, 30.0);
+  }
+  {
+    const auto& t = a.tail_rotor();
+    auto s = c.Child("tail_rotor");
+    s.InRange("radius_m", t.radius_m(), 0.1, 0.5 * a.rotor_radius_m());
+    s.InRange("blade_count", t.blade_count(), 2, 13);
+    s.InRange("solidity", t.solidity(), 0.02, 0.5);
+    s.InRange("rotor_speed_rad_per_s", t.rotor_speed_rad_per_s(), 10.0, 1000.0);
+    s.InRange("lift_curve_slope_per_rad", t.lift_curve_slope_per_rad(), 4.0, 7.0);
+    s.InRange("profile_drag_delta0", t.profile_drag_delta0(), 0.004, 0.03);
+    s.InRange("profile_drag_delta2", t.profile_drag_delta2(), 0.0, 200.0);
+    s.InRange("delta3_deg", t.delta3_deg(), 0.0, 60.0);
+    s.InRange("twist_deg", t.twist_deg(), -20.0, 5.0);
+    s.InRange("aft_of_hub_m", t.aft_of_hub_m(), 0.5 * a.rotor_radius_m(), 3.0 * a.rotor_radius_m());
+    s.InRange("above_cg_m", t.above_cg_m(), -2.0, 5.0);
+  }
+  {
+    const auto& f = a.fuselage();
+    auto s = c.Child("fuselage");
+    s.InRange("reference_speed_m_per_s", f.reference_speed_m_per_s(), 5.0, 100.0);
+    s.Check(f.x_force_n_size() == 4, "x_force_n", f.x_force_n_size(), "4 cubic-fit coefficients");
+    s.Check(f.z_force_n_size() == 4, "z_force_n", f.z_force_n_size(), "4 cubic-fit coefficients");
+    s.Check(f.pitch_moment_n_m_size() == 4, "pitch_moment_n_m", f.pitch_moment_n_m_size(),
+            "4 cubic-fit coefficients");
+    s.Check(f.y_force_n_size() == 4, "y_force_n", f.y_force_n_size(), "4 cubic-fit coefficients");
+    s.Check(f.yaw_moment_n_m_size() == 4, "yaw_moment_n_m", f.yaw_moment_n_m_size(),
+            "4 cubic-fit coefficients");
+    if (f.x_force_n_size() == 4) {
+      s.Check(f.x_force_n(0) < 0.0, "x_force_n", f.x_force_n(0), "x_force_n[0] < 0 (a drag)");
+    }
+    s.InRange("max_fit_angle_deg", f.max_fit_angle_deg(), 5.0, 90.0);
+  }
+  for (const char* name : {"horizontal_stabiliser", "fin"}) {
+    const auto& l = std::string(name) == "fin" ? a.fin() : a.horizontal_stabiliser();
+    auto s = c.Child(name);
+    s.InRange("lift_curve_slope_per_rad", l.lift_curve_slope_per_rad(), 0.5, 6.5);
+    s.InRange("zero_lift_angle_rad", l.zero_lift_angle_rad(), -0.35, 0.35);
+    s.InRange("area_m2", l.area_m2(), 0.0, 20.0);
+    s.InRange("aft_of_hub_m", l.aft_of_hub_m(), 0.0, 3.0 * a.rotor_radius_m());
+    s.InRange("above_cg_m", l.above_cg_m(), -3.0, 5.0);
+  }
+  {
+    const auto& m = a.mass_properties();
+    auto s = c.Child("mass_properties");
+    s.Positive("ixx_kg_m2", m.ixx_kg_m2());
+    s.Positive("iyy_kg_m2", m.iyy_kg_m2());
+    s.Positive("izz_kg_m2", m.izz_kg_m2());
+    s.Check(m.ixx_kg_m2() * m.izz_kg_m2() > m.ixz_kg_m2() * m.ixz_kg_m2(), "ixz_kg_m2",
+            m.ixz_kg_m2(), "ixx_kg_m2 x izz_kg_m2 > ixz_kg_m2^2 (positive definite)");
+  }
+  {
+    const auto& p = a.power_budget();
+    auto s = c.Child("power_budget");
+    s.InRange("engine_count", p.engine_count(), 1, 4);
+    s.InRange("transmission_loss_fraction", p.transmission_loss_fraction(), 0.0, 0.2);
+    s.InRange("tail_drive_loss_fraction", p.tail_drive_loss_fraction(), 0.0, 0.2);
+    s.InRange("accessory_power_kw", p.accessory_power_kw(), 0.0, 200.0);
+    s.Positive("power_available_per_engine_kw", p.power_available_per_engine_kw());
+  }
+  {
+    const auto& d = a.drag_area_calibration();
+    auto s = c.Child("drag_area_calibration");
+    s.InRange("delta_drag_area_m2", d.delta_drag_area_m2(), -1.0, 5.0);
+    s.Check(!d.tuned_on().empty(), "tuned_on", "\"\"", "names the data set Δf was tuned on");
+    s.Check(d.speed_max_kt() > d.speed_min_kt() && d.speed_min_kt() >= 0.0, "speed_max_kt",
+            d.speed_max_kt(), "0 <= speed_min_kt < speed_max_kt");
+    s.Check(!d.procedure().empty(), "procedure", "\"\"", "states how Δf was tuned");
+  }
+}
+
 void ValidateAircraft(const google::protobuf::Message& message, Checker& c) {
   const auto& a = dynamic_cast<const doc::Aircraft&>(message);
   c.InRange("operating_mass_kg", a.operating_mass_kg(), 1.0, 100000.0);
@@ -134,6 +253,7 @@ void ValidateAircraft(const google::protobuf::Message& message, Checker& c) {
   c.Check(a.vne_reduction_fraction() >= 0.0 && a.vne_reduction_fraction() < 1.0,
           "vne_reduction_fraction", a.vne_reduction_fraction(), "0 <= vne_reduction_fraction < 1");
   c.InRange("rotor_radius_m", a.rotor_radius_m(), 0.1, 50.0);
+  ValidateTrimModel(a, c);
 }
 
 /// The referenced aircraft, resolved relative to the mission file; an error at `aircraft` when it

@@ -1,0 +1,26 @@
+# Trim core (issue 5). Unit tests (label unit) and the Bo 105 validation against flight test,
+# Helisim and CR-3144 (label validation; sources in tests/validation/bo105_trim). No DDS.
+hector_gtest(trim_test unit SOURCES trim_test.cpp LIBS hector_trim_config hector_trim_core)
+target_compile_definitions(trim_test PRIVATE HECTOR_BO105_FILE="${PROJECT_SOURCE_DIR}/data/aircraft/bo105.textproto")
+
+set(bo105_dir ${PROJECT_SOURCE_DIR}/tests/validation/bo105_trim)
+hector_gtest(bo105_trim_validation_test validation TIMEOUT 300
+             SOURCES ${bo105_dir}/bo105_trim_test.cpp LIBS hector_trim_config hector_trim_core)
+target_compile_definitions(bo105_trim_validation_test PRIVATE
+  HECTOR_BO105_FILE="${PROJECT_SOURCE_DIR}/data/aircraft/bo105.textproto"
+  HECTOR_BO105_TRIM_CSV="${bo105_dir}/trim_vs_speed.csv")
+
+# The Δf calibration routine (run by hand; its result is written into bo105.textproto).
+add_executable(hector-trim-calibrate ${bo105_dir}/calibrate_delta_f.cpp)
+target_link_libraries(hector-trim-calibrate PRIVATE hector_trim_config hector_trim_core)
+hector_target_warnings(hector-trim-calibrate)
+target_compile_definitions(hector-trim-calibrate PRIVATE
+  HECTOR_BO105_FILE="${PROJECT_SOURCE_DIR}/data/aircraft/bo105.textproto"
+  HECTOR_BO105_TRIM_CSV="${bo105_dir}/trim_vs_speed.csv")
+
+# Benchmark: run by hand (docs/benchmarks.md), never a ctest.
+add_executable(hector-trim-bench bench/trim_bench.cpp)
+target_link_libraries(hector-trim-bench PRIVATE hector_trim_config hector_trim_core)
+hector_target_warnings(hector-trim-bench)
+target_compile_definitions(hector-trim-bench PRIVATE
+  HECTOR_BO105_FILE="${PROJECT_SOURCE_DIR}/data/aircraft/bo105.textproto")
