@@ -44,9 +44,11 @@ pids=()
 cat <<'TXT'
 
 == not built yet
-The PATM reference mission cannot run yet: the mission definition and flight path (issue 4), the
-trim (issue 5), engine (issue 6) and emissions (issue 7) models and the orchestrator's mission loop
-(issue 8) are not implemented. The services above answer every computation request with
-kUnavailable "model not implemented"; no mission summary is printed because none was computed.
+The PATM reference mission cannot run yet: the engine (issue 6) and emissions (issue 7: the
+equilibrium solver exists, the NOx kinetics and reactor chain do not) models and the
+orchestrator's mission loop (issue 8) are not implemented. hector-trim serves real Bo 105 trims
+(try: build/bin/hector trim --aircraft data/aircraft/bo105.textproto --speed-kt 0,60,100
+--in-process); hector-engine, hector-emissions and hector-orchestrator answer computation
+requests with kUnavailable. No mission summary is printed because none was computed.
 TXT
 exit $status

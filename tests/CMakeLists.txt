@@ -63,6 +63,10 @@ hector_gtest(rpc_test integration DOMAIN 12 LOCK TIMEOUT 120
              SOURCES integration/rpc_test.cpp LIBS hector_dds)
 add_dependencies(rpc_test hector-test-echo)
 
+hector_gtest(trim_service_test integration DOMAIN 13 LOCK TIMEOUT 120
+             SOURCES integration/trim_service_test.cpp LIBS hector_dds nlohmann_json::nlohmann_json)
+add_dependencies(trim_service_test hector-trim hector)
+
 # Benchmarks: separate executables, run by hand (docs/benchmarks.md), never a ctest.
 add_executable(hector-rpc-bench bench/rpc_bench.cpp)
 target_link_libraries(hector-rpc-bench PRIVATE hector_test_support hector_dds)

@@ -18,6 +18,7 @@ int Main(int argc, char** argv) {
   cli::AddValidateCommand(app, run);
   cli::AddMissionCommand(app, run);
   cli::AddEquilibriumCommand(app, run);
+  cli::AddTrimCommand(app, flags, run);
   cli::AddNodeCommand(app, flags, run);
   cli::AddTopicCommand(app, flags, run);
   try {

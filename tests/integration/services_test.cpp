@@ -18,7 +18,7 @@
 #include "hector/dds/profiles.hpp"
 #include "process.hpp"
 #include "service_fleet.hpp"
-#include "trim_msgsPubSubTypes.h"
+#include "engine_msgsPubSubTypes.h"
 
 namespace hector::test {
 namespace {
@@ -122,21 +122,22 @@ TEST(Services, RequestsAreAnsweredWithAStatus) {
   po.instance_id = "test-client-" + std::to_string(getpid());
   dds::Participant client(po);
   namespace fdds = eprosima::fastdds::dds;
-  auto* req_topic = client.GetTopic(dds::topics::kTrimRequest,
-                                    fdds::TypeSupport(new v1::TrimRequestPubSubType()));
-  auto* rep_topic =
-      client.GetTopic(dds::topics::kTrimReply, fdds::TypeSupport(new v1::TrimReplyPubSubType()));
+  // The engine service: its physics has not landed, so a point is answered kUnavailable.
+  auto* req_topic = client.GetTopic(dds::topics::kEngineRequest,
+                                    fdds::TypeSupport(new v1::EngineRequestPubSubType()));
+  auto* rep_topic = client.GetTopic(dds::topics::kEngineReply,
+                                    fdds::TypeSupport(new v1::EngineReplyPubSubType()));
   auto* writer = client.publisher()->create_datawriter_with_profile(req_topic, dds::kRpcWriterProfile);
   auto* reader =
       client.subscriber()->create_datareader_with_profile(rep_topic, dds::kRpcReaderProfile);
   ASSERT_NE(writer, nullptr);
   ASSERT_NE(reader, nullptr);
   auto j = fleet.WaitAllReady(fleet.started + 5s);
-  std::string trim_instance;
+  std::string engine_instance;
   for (const auto& n : j["nodes"]) {
-    if (n["role"] == "trim") trim_instance = n["instance_id"];
+    if (n["role"] == "engine") engine_instance = n["instance_id"];
   }
-  ASSERT_FALSE(trim_instance.empty()) << j.dump(2);
+  ASSERT_FALSE(engine_instance.empty()) << j.dump(2);
   // Wait until the service's request reader and reply writer matched ours (fastdds-notes #2).
   auto deadline = Clock::now() + 5s;
   fdds::PublicationMatchedStatus pm;
@@ -151,20 +152,20 @@ TEST(Services, RequestsAreAnsweredWithAStatus) {
   ASSERT_GT(sm.current_count, 0);
 
   auto send = [&](std::uint64_t id, std::string target, int points) {
-    v1::TrimRequest req;
+    v1::EngineRequest req;
     hector::RequestHeader h{"run-1", po.instance_id, id, 0, std::move(target), 2000};
     req.header(dds::ToWire(h));
     req.points().resize(static_cast<std::size_t>(points));
     ASSERT_TRUE(writer->write(&req));
   };
   // id 1: a ping; id 2: addressed to another replica (must be dropped); id 3: one point.
-  send(1, trim_instance, 0);
-  send(2, "trim-nobody", 1);
+  send(1, engine_instance, 0);
+  send(2, "engine-nobody", 1);
   send(3, "", 1);
-  std::map<std::uint64_t, v1::TrimReply> replies;
+  std::map<std::uint64_t, v1::EngineReply> replies;
   deadline = Clock::now() + 5s;
   while (Clock::now() < deadline && replies.size() < 2) {
-    v1::TrimReply rep;
+    v1::EngineReply rep;
     fdds::SampleInfo info;
     if (reader->take_next_sample(&rep, &info) == ReturnCode_t::RETCODE_OK && info.valid_data) {
       if (rep.header().request().client_id() == po.instance_id) {
@@ -177,14 +178,14 @@ TEST(Services, RequestsAreAnsweredWithAStatus) {
   // Give a wrongly served id 2 a chance to arrive.
   std::this_thread::sleep_for(300ms);
   for (;;) {
-    v1::TrimReply rep;
+    v1::EngineReply rep;
     fdds::SampleInfo info;
     if (reader->take_next_sample(&rep, &info) != ReturnCode_t::RETCODE_OK) break;
     if (info.valid_data) replies[rep.header().request().request_id()] = rep;
   }
   ASSERT_EQ(replies.count(1), 1u);
   EXPECT_EQ(replies[1].status().code(), v1::kOk);
-  EXPECT_EQ(replies[1].header().server_instance(), trim_instance);
+  EXPECT_EQ(replies[1].header().server_instance(), engine_instance);
   EXPECT_EQ(replies.count(2), 0u) << "a request addressed to another replica was answered";
   ASSERT_EQ(replies.count(3), 1u);
   EXPECT_EQ(replies[3].status().code(), v1::kUnavailable);

@@ -1,26 +1,78 @@
-// hector-trim: serves hector/v1/trim/request. Until the trim physics lands every point is
-// answered kUnavailable "model not implemented"; an empty batch is a readiness ping (kOk).
-#include "trim_msgsPubSubTypes.h"
+// hector-trim: serves hector/v1/trim/request with the Bo 105 trim core. The aircraft travels as
+// data: the request names it by {kind, name, sha256}; a missing document is fetched by hash from
+// the document holder and cached (LRU, ModelCache), then parsed once per hash.
+#include <map>
+#include <memory>
+#include <mutex>
+#include <variant>
+
+#include "hector/dds/model_store.hpp"
 #include "hector/dds/service_main.hpp"
+#include "hector/trim/aircraft_loader.hpp"
+#include "trim_msgsPubSubTypes.h"
+#include "trim_wire.hpp"
 
 namespace hector {
 namespace {
+
+/// Parsed aircraft models by document hash (bounded like the document cache).
+class AircraftCache {
+ public:
+  explicit AircraftCache(dds::Participant& participant) : documents_(participant) {}
+  std::variant<std::shared_ptr<const trim::AircraftModel>, Status> Get(const v1::ModelRef& ref) {
+    if (auto it = parsed_.find(ref.sha256()); it != parsed_.end()) return it->second;
+    auto got = documents_.Get(ref);
+    if (auto* s = std::get_if<Status>(&got)) return *s;
+    const auto& doc = *std::get<std::shared_ptr<const dds::ModelDocument>>(got);
+    auto loaded = trim::ParseAircraftModel(ref.name() + "@" + ref.sha256().substr(0, 12), doc.text);
+    if (!loaded.aircraft) {
+      std::string why;
+      for (const auto& d : loaded.diagnostics) why += (why.empty() ? "" : "; ") + d.ToString();
+      return Status{StatusCode::kBadRequest, "aircraft document does not load: " + why};
+    }
+    if (parsed_.size() >= 32) parsed_.erase(parsed_.begin());
+    auto model = std::make_shared<const trim::AircraftModel>(*loaded.aircraft);
+    parsed_[ref.sha256()] = model;
+    return model;
+  }
+
+ private:
+  dds::ModelCache documents_;
+  std::map<std::string, std::shared_ptr<const trim::AircraftModel>> parsed_;
+};
+
 int Main(int argc, char** argv) {
   using Server = dds::RequestServer<v1::TrimRequest, v1::TrimRequestPubSubType, v1::TrimReply,
                                     v1::TrimReplyPubSubType>;
   dds::ServiceSpec spec;
   spec.role = "trim";
-  spec.description = "hector trim service";
+  spec.description = "hector trim service (Bo 105 blade-element rotor, 6-DOF trim)";
   spec.make_servers = [](dds::Participant& participant, dds::WorkQueue& queue,
                          const std::string& instance) {
+    auto cache = std::make_shared<AircraftCache>(participant);
     std::vector<std::unique_ptr<dds::ServerBase>> servers;
     servers.push_back(std::make_unique<Server>(
         participant, queue, dds::topics::kTrimRequest, dds::topics::kTrimReply, instance,
-        dds::MakeNotImplementedHandler<v1::TrimRequest, v1::TrimReply>("trim")));
+        [cache](const v1::TrimRequest& request, v1::TrimReply& reply) -> Status {
+          if (request.points().empty()) return {StatusCode::kOk, "ready"};
+          auto got = request.aircraft().sha256().empty()
+                         ? std::variant<std::shared_ptr<const trim::AircraftModel>, Status>(
+                               Status{StatusCode::kBadRequest,
+                                      "the request names no aircraft (ModelRef.sha256 is empty)"})
+                         : cache->Get(request.aircraft());
+          if (auto* s = std::get_if<Status>(&got)) {
+            reply.points().resize(request.points().size());
+            for (auto& p : reply.points()) p.status(dds::ToWire(*s));
+            return *s;
+          }
+          return trim::SolveTrimBatch(*std::get<std::shared_ptr<const trim::AircraftModel>>(got),
+                                      request, reply);
+        }));
     return servers;
   };
   return dds::RunService(argc, argv, spec);
 }
+
 }  // namespace
 }  // namespace hector
 

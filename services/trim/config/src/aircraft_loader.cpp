@@ -24,9 +24,21 @@ LiftingSurfaceModel Surface(const doc::LiftingSurface& s) {
 
 }  // namespace
 
+namespace {
+LoadedAircraft Convert(config::LoadedDocument doc, const std::string& path);
+}  // namespace
+
 LoadedAircraft LoadAircraftModel(const std::string& path) {
+  return Convert(config::LoadDocument(path, std::string("hector.doc.Aircraft")), path);
+}
+
+LoadedAircraft ParseAircraftModel(const std::string& name, const std::string& text) {
+  return Convert(config::ParseDocument(name, text, std::string("hector.doc.Aircraft")), name);
+}
+
+namespace {
+LoadedAircraft Convert(config::LoadedDocument doc, const std::string& path) {
   LoadedAircraft out;
-  auto doc = config::LoadDocument(path, std::string("hector.doc.Aircraft"));
   out.diagnostics = std::move(doc.diagnostics);
   if (!doc.ok()) return out;
   const auto& a = dynamic_cast<const doc::Aircraft&>(*doc.message);
@@ -98,5 +110,6 @@ LoadedAircraft LoadAircraftModel(const std::string& path) {
   out.aircraft = m;
   return out;
 }
+}  // namespace
 
 }  // namespace hector::trim

@@ -18,4 +18,7 @@ struct LoadedAircraft {
 /// blocks is an error here (the trim needs them).
 LoadedAircraft LoadAircraftModel(const std::string& path);
 
+/// The same from document text in memory (a model fetched by hash); `name` names it in messages.
+LoadedAircraft ParseAircraftModel(const std::string& name, const std::string& text);
+
 }  // namespace hector::trim

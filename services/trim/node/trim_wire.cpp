@@ -1,0 +1,129 @@
+#include "trim_wire.hpp"
+
+#include <chrono>
+
+#include "hector/dds/convert.hpp"
+#include "hector/trim/trim.hpp"
+#include "hector/trim/trim_point.hpp"
+
+namespace hector::trim {
+
+namespace {
+
+v1::SolverSummary ToWire(const Summary& s, double wall_time_s) {
+  v1::SolverSummary w;
+  switch (s.status) {
+    case Summary::Status::kConverged: w.termination(v1::kTerminationConverged); break;
+    case Summary::Status::kNoConvergence: w.termination(v1::kTerminationNoConvergence); break;
+    case Summary::Status::kFailure: w.termination(v1::kTerminationFailure); break;
+  }
+  w.iterations(static_cast<std::uint32_t>(s.iterations));
+  w.final_residual(s.final_residual);
+  w.wall_time_s(wall_time_s);
+  w.message(s.message);
+  return w;
+}
+
+}  // namespace
+
+Status SolveTrimBatch(const AircraftModel& aircraft, const v1::TrimRequest& request,
+                      v1::TrimReply& reply) {
+  Options options;
+  switch (request.inflow()) {
+    case v1::kInflowUniform: options.rotor.inflow = InflowModel::kUniform; break;
+    case v1::kInflowSkewed: options.rotor.inflow = InflowModel::kDrees; break;
+    default: {
+      Status bad{StatusCode::kBadRequest, "inflow model not implemented (uniform|skewed)"};
+      reply.points().resize(request.points().size());
+      for (auto& p : reply.points()) p.status(dds::ToWire(bad));
+      return bad;
+    }
+  }
+  // Solver caps travel in the request (0 = the core's default).
+  if (request.options().max_iterations() > 0) {
+    options.max_iterations = static_cast<int>(request.options().max_iterations());
+  }
+  if (request.options().wall_time_cap_s() > 0.0) {
+    options.max_wall_time_s = request.options().wall_time_cap_s();
+  }
+  if (request.options().tolerance() > 0.0) options.tolerance = request.options().tolerance();
+  std::string why;
+  if (!options.IsValid(&why)) {
+    Status bad{StatusCode::kBadRequest, "solver options: " + why};
+    reply.points().resize(request.points().size());
+    for (auto& p : reply.points()) p.status(dds::ToWire(bad));
+    return bad;
+  }
+
+  reply.points().resize(request.points().size());
+  std::size_t bad_points = 0;
+  Status first_problem;
+  for (std::size_t i = 0; i < request.points().size(); ++i) {
+    const auto& in = request.points()[i];
+    auto& out = reply.points()[i];
+    out.airspeed_m_per_s(in.airspeed_m_per_s());
+    TrimPoint point{in.airspeed_m_per_s(), in.altitude_m(),         in.isa_dev_K(),
+                    in.gross_mass_kg(),    in.climb_rate_m_per_s(), in.turn_rate_rad_per_s(),
+                    in.height_agl_m()};
+    FlightCondition condition;
+    Status status;
+    if (!MakeFlightCondition(point, &condition, &why)) {
+      status = {StatusCode::kBadRequest, "point " + std::to_string(i) + ": " + why};
+    } else {
+      std::optional<Controls> warm;
+      if (!in.warm_start().empty()) {
+        if (in.warm_start().size() != 6) {
+          status = {StatusCode::kBadRequest,
+                    "point " + std::to_string(i) + ": warm_start has " +
+                        std::to_string(in.warm_start().size()) + " values, the trim needs 6"};
+        } else {
+          std::array<double, 6> x{};
+          for (std::size_t k = 0; k < 6; ++k) x[k] = in.warm_start()[k];
+          warm = Controls::FromArray(x);
+        }
+      }
+      if (status.ok()) {
+        auto t0 = std::chrono::steady_clock::now();
+        auto r = Trim(aircraft, condition, options, warm);
+        double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const auto& c = r.controls;
+        out.total_power_W(r.power.total_W);
+        out.main_rotor_power_W(r.power.main_rotor_W);
+        out.tail_rotor_power_W(r.power.tail_rotor_W);
+        out.engine_power_W(r.power.per_engine_W);
+        out.power_margin_W(r.power.margin_W);
+        out.theta0_rad(c.theta0_rad);
+        out.theta1s_rad(c.theta1s_rad);
+        out.theta1c_rad(c.theta1c_rad);
+        out.theta0_tail_rad(c.theta0_tail_rad);
+        out.pitch_rad(c.pitch_rad);
+        out.roll_rad(c.roll_rad);
+        out.inflow_ratio(r.evaluation.inflow_ratio);
+        out.converged(r.converged());
+        out.iterations(static_cast<std::uint32_t>(r.summary.iterations));
+        out.flags(r.flags);
+        out.summary(ToWire(r.summary, wall));
+        auto x = c.AsArray();
+        out.warm_start().assign(x.begin(), x.end());
+        if (!r.converged()) {
+          status = {r.summary.status == Summary::Status::kNoConvergence ? StatusCode::kNoConvergence
+                                                                        : StatusCode::kFailed,
+                    "point " + std::to_string(i) + ": " + r.summary.message +
+                        (r.reasons.empty() ? "" : " (" + r.reasons + ")")};
+        }
+      }
+    }
+    out.status(dds::ToWire(status));
+    if (!status.ok()) {
+      if (bad_points == 0) first_problem = status;
+      ++bad_points;
+    }
+  }
+  if (bad_points == 0) return {StatusCode::kOk, ""};
+  first_problem.message = std::to_string(bad_points) + " of " +
+                          std::to_string(request.points().size()) +
+                          " point(s) not trimmed; first: " + first_problem.message;
+  return first_problem;
+}
+
+}  // namespace hector::trim
