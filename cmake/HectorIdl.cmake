@@ -16,6 +16,11 @@ function(hector_interface_hash out_var)
   set(${out_var}_LINES "${lines}" PARENT_SCOPE)
 endfunction()
 
+# fastddsgen runs must not overlap: two concurrent runs over IDL files that include the same file
+# race on its preprocessor output (seen: "hector_common.idl:1:0: mismatched input '<EOF>'" in a
+# -j2 build). A Ninja job pool of size 1 serializes them (~1.5 s each).
+set_property(GLOBAL APPEND PROPERTY JOB_POOLS hector_fastddsgen=1)
+
 # hector_add_idl_library(TARGET IDLS...): one static library of the generated types.
 function(hector_add_idl_library target)
   set(gen_dir ${PROJECT_BINARY_DIR}/generated/idl)
@@ -30,6 +35,7 @@ function(hector_add_idl_library target)
       COMMAND ${FASTDDSGEN} -replace -cs -d ${gen_dir} -I ${CMAKE_CURRENT_SOURCE_DIR}/hector ${idl}
       DEPENDS ${idl} ${ARGN}
       COMMENT "fastddsgen ${base}.idl"
+      JOB_POOL hector_fastddsgen
       VERBATIM)
     list(APPEND sources ${gen_dir}/${base}.cxx ${gen_dir}/${base}PubSubTypes.cxx)
   endforeach()
