@@ -1,6 +1,6 @@
 # hector: the command line (CLI11).
 add_executable(hector main.cpp validate_command.cpp node_command.cpp topic_command.cpp mission_command.cpp
-  equilibrium_command.cpp trim_command.cpp)
+  equilibrium_command.cpp trim_command.cpp foca_command.cpp)
 target_link_libraries(hector PRIVATE hector_config hector_mission_config hector_mission_core
   hector_emissions_core hector_trim_node hector_trim_config hector_dds)
 hector_target_warnings(hector)

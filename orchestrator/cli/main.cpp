@@ -19,6 +19,7 @@ int Main(int argc, char** argv) {
   cli::AddMissionCommand(app, run);
   cli::AddEquilibriumCommand(app, run);
   cli::AddTrimCommand(app, flags, run);
+  cli::AddFocaCommand(app, run);
   cli::AddNodeCommand(app, flags, run);
   cli::AddTopicCommand(app, flags, run);
   try {

@@ -63,3 +63,23 @@ TEST(CliValidate, TypeFlagAndUsageErrors) {
 
 }  // namespace
 }  // namespace hector::test
+
+namespace hector::test {
+namespace {
+
+TEST(CliFoca, JsonReproducesTheWorkedTakeOffCheck) {
+  auto r = RunCommand({BinPath("hector"), "foca", "--shp", "327.6", "--max-shp", "420", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // 0.03077 kg/s and EI NOx 5.66 g/kg (methodology §5); parse the two values from the JSON.
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.out, m, std::regex(R"("fuel_flow_kg_per_s": ([0-9.e-]+))")));
+  EXPECT_NEAR(std::stod(m[1]), 0.03077, 0.5e-5);
+  ASSERT_TRUE(std::regex_search(r.out, m, std::regex(R"("ei_nox_g_per_kg": ([0-9.e-]+))")));
+  EXPECT_NEAR(std::stod(m[1]), 5.66, 0.005);
+  auto bad = RunCommand({BinPath("hector"), "foca", "--shp", "500", "--max-shp", "420"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("shp <= max-shp"), std::string::npos) << bad.err;
+}
+
+}  // namespace
+}  // namespace hector::test
