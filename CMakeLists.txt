@@ -60,3 +60,5 @@ endif()
 hector_check_core_links()
 
 install(DIRECTORY ${HECTOR_SHARE_DIR}/ DESTINATION share/hector)
+# Shipped models and missions (aircraft, missions, thermo data, maps) with their provenance files.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION share/hector/data)
