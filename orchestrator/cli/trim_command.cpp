@@ -16,14 +16,15 @@
 #include "hector/trim/aircraft_loader.hpp"
 #include "trim_msgsPubSubTypes.h"
 #include "trim_wire.hpp"
+#include "hector/common/units.hpp"
 
 namespace hector::cli {
 
 namespace {
 
-constexpr double kMetresPerSecondPerKnot = 1852.0 / 3600.0;
-constexpr double kWattsPerHorsepower = 745.699872;  // mechanical horsepower
-constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
+using units::kDegPerRad;
+using units::kMetresPerSecondPerKnot;
+using units::kWattsPerHorsepower;
 
 struct TrimArgs {
   std::string aircraft;

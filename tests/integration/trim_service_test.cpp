@@ -12,6 +12,7 @@
 #include "hector/dds/request_client.hpp"
 #include "process.hpp"
 #include "trim_msgsPubSubTypes.h"
+#include "hector/common/units.hpp"
 
 namespace hector::test {
 namespace {
@@ -39,7 +40,7 @@ TEST(TrimService, ServiceEqualsInProcessBitForBit) {
   ASSERT_EQ(j["points"].size(), 4u);
   for (const auto& p : j["points"]) {
     EXPECT_EQ(p["converged"], true) << p.dump();
-    EXPECT_NEAR(p["engine_power_hp"].get<double>() * 745.699872 * 2.0,
+    EXPECT_NEAR(p["engine_power_hp"].get<double>() * units::kWattsPerHorsepower * 2.0,
                 p["total_power_kW"].get<double>() * 1e3, 1e-6);  // two engines share equally
   }
   service.Signal(SIGTERM);

@@ -11,12 +11,13 @@
 #include "hector/common/isa.hpp"
 #include "hector/config/document.hpp"
 #include "hector/trim/aircraft_loader.hpp"
+#include "hector/common/units.hpp"
 
 namespace hector::trim {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
-constexpr double kKt = 0.514444;
+constexpr double kDeg = units::kRadPerDeg;
+constexpr double kKt = units::kMetresPerSecondPerKnot;
 
 const AircraftModel& Bo105() {
   static const AircraftModel model = [] {

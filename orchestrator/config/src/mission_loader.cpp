@@ -5,6 +5,7 @@
 
 #include "hector/config/document.hpp"
 #include "hector/proto/mission.pb.h"
+#include "hector/common/units.hpp"
 
 namespace hector::mission {
 
@@ -49,7 +50,7 @@ TaskData ToTask(const doc::TaskElement& t, const MissionDefaults& d) {
       o.airspeed_m_per_s = l.airspeed_m_per_s();
       // Radius from airspeed and turn rate when only the turn rate is given (r = V / ω).
       o.radius_m = l.radius_m() > 0.0 ? l.radius_m()
-                                      : l.airspeed_m_per_s() / (l.turn_rate_deg_per_s() * M_PI / 180.0);
+                                      : l.airspeed_m_per_s() / (l.turn_rate_deg_per_s() * units::kRadPerDeg);
       o.altitude_agl_m = l.altitude_agl_m();
       o.duration_s = l.duration_s();
       if (l.has_racetrack()) {

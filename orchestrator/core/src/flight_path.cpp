@@ -9,12 +9,13 @@
 
 #include "hector/common/errors.hpp"
 #include "hector/common/isa.hpp"
+#include "hector/common/units.hpp"
 
 namespace hector::mission {
 
 namespace {
 
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+using units::kDegPerRad;
 constexpr double kAltitudeTolerance_m = 1e-6;
 constexpr double kHeadingTolerance_deg = 1e-6;
 

@@ -11,6 +11,7 @@
 #include "hector/proto/aircraft.pb.h"
 #include "hector/proto/document.pb.h"
 #include "hector/proto/mission.pb.h"
+#include "hector/common/units.hpp"
 
 namespace hector::config {
 
@@ -82,7 +83,7 @@ void ValidateTask(const doc::TaskElement& t, Checker c) {
               "radius_m > 0 or turn_rate_deg_per_s > 0 (radius = airspeed / turn rate)");
       s.Check(l.radius_m() >= 0.0, "radius_m", l.radius_m(), "radius_m >= 0");
       if (l.radius_m() > 0.0 && l.turn_rate_deg_per_s() > 0.0 && l.airspeed_m_per_s() > 0.0) {
-        const double implied = l.airspeed_m_per_s() / (l.turn_rate_deg_per_s() * M_PI / 180.0);
+        const double implied = l.airspeed_m_per_s() / (l.turn_rate_deg_per_s() * units::kRadPerDeg);
         s.Check(std::abs(implied / l.radius_m() - 1.0) <= 0.01, "turn_rate_deg_per_s",
                 l.turn_rate_deg_per_s(),
                 "radius_m and turn_rate_deg_per_s agree within 1 % (airspeed / turn rate = " +

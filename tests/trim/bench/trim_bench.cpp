@@ -8,6 +8,7 @@
 
 #include "hector/trim/aircraft_loader.hpp"
 #include "hector/trim/trim.hpp"
+#include "hector/common/units.hpp"
 
 using namespace hector::trim;
 
@@ -23,9 +24,9 @@ int main(int argc, char** argv) {
     for (double kt : {0.0, 30.0, 60.0, 90.0}) {
       FlightCondition fc;
       fc.gross_mass_kg = 2200.0;
-      fc.airspeed_m_per_s = kt * 0.514444;
+      fc.airspeed_m_per_s = kt * hector::units::kMetresPerSecondPerKnot;
       FlightCondition prev = fc;
-      prev.airspeed_m_per_s = std::max(0.0, kt - 5.0) * 0.514444;
+      prev.airspeed_m_per_s = std::max(0.0, kt - 5.0) * hector::units::kMetresPerSecondPerKnot;
       const auto start = Trim(a, prev, o).controls;
       auto t0 = std::chrono::steady_clock::now();
       const auto c = Trim(a, fc, o);

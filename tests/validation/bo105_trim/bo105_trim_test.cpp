@@ -12,12 +12,13 @@
 #include "hector/common/isa.hpp"
 #include "hector/trim/aircraft_loader.hpp"
 #include "hector/trim/trim.hpp"
+#include "hector/common/units.hpp"
 
 namespace hector::trim {
 namespace {
 
-constexpr double kDeg = 180.0 / M_PI;
-constexpr double kKt = 0.514444;
+constexpr double kDeg = units::kDegPerRad;
+constexpr double kKt = units::kMetresPerSecondPerKnot;
 using validation::DataPoint;
 using validation::ReadSeries;
 

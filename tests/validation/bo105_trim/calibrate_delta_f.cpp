@@ -9,6 +9,7 @@
 #include "bo105_data.hpp"
 #include "hector/trim/aircraft_loader.hpp"
 #include "hector/trim/trim.hpp"
+#include "hector/common/units.hpp"
 
 using namespace hector::trim;
 
@@ -32,7 +33,7 @@ int main() {
     double s = 0.0;
     for (const auto& p : points) {
       FlightCondition fc;
-      fc.airspeed_m_per_s = p.airspeed_kt * 0.514444;
+      fc.airspeed_m_per_s = p.airspeed_kt * hector::units::kMetresPerSecondPerKnot;
       fc.gross_mass_kg = 2200.0;
       const auto r = Trim(a, fc, o);
       s += (r.power.total_W / 1e3 / p.value - 1.0) / p.value;

@@ -4,12 +4,13 @@
 
 #include "hector/config/document.hpp"
 #include "hector/proto/aircraft.pb.h"
+#include "hector/common/units.hpp"
 
 namespace hector::trim {
 
 namespace {
 
-constexpr double kRadPerDeg = M_PI / 180.0;
+using units::kRadPerDeg;
 
 CubicFit Fit(const google::protobuf::RepeatedField<double>& f) {
   CubicFit c{};

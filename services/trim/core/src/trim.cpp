@@ -21,13 +21,14 @@
 
 #include "hector/common/isa.hpp"
 #include "rotor.hpp"
+#include "hector/common/units.hpp"
 
 namespace hector::trim {
 
 namespace {
 
 using Vec3 = std::array<double, 3>;
-constexpr double kDegPerRad = 57.29577951308232;
+using units::kDegPerRad;
 
 Vec3 Cross(const Vec3& a, const Vec3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
