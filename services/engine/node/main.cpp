@@ -1,26 +1,79 @@
-// hector-engine: serves hector/v1/engine/request. Until the engine physics lands every point is
-// answered kUnavailable "model not implemented"; an empty batch is a readiness ping (kOk).
+// hector-engine: serves hector/v1/engine/request with the turboshaft engine core. The engine
+// travels as data: the request names it by {kind, name, sha256} of its resolved text (document +
+// calibration + maps in one text); a missing text is fetched by hash from the document holder and
+// cached (LRU, ModelCache), then parsed and designed once per hash.
+#include <map>
+#include <memory>
+#include <variant>
+
 #include "engine_msgsPubSubTypes.h"
+#include "engine_wire.hpp"
+#include "hector/dds/model_store.hpp"
 #include "hector/dds/service_main.hpp"
+#include "hector/engine/engine_loader.hpp"
 
 namespace hector {
 namespace {
+
+using EnginePtr = std::shared_ptr<const engine::EngineModel>;
+
+/// Designed engine models by document hash (bounded like the document cache).
+class EngineCache {
+ public:
+  explicit EngineCache(dds::Participant& participant) : documents_(participant) {}
+  std::variant<EnginePtr, Status> Get(const v1::ModelRef& ref) {
+    if (auto it = parsed_.find(ref.sha256()); it != parsed_.end()) return it->second;
+    auto got = documents_.Get(ref);
+    if (auto* s = std::get_if<Status>(&got)) return *s;
+    const auto& doc = *std::get<std::shared_ptr<const dds::ModelDocument>>(got);
+    auto loaded = engine::ParseEngineModel(ref.name() + "@" + ref.sha256().substr(0, 12), doc.text);
+    if (!loaded.engine) {
+      std::string why;
+      for (const auto& d : loaded.diagnostics) why += (why.empty() ? "" : "; ") + d.ToString();
+      return Status{StatusCode::kBadRequest, "engine document does not load: " + why};
+    }
+    if (parsed_.size() >= 32) parsed_.erase(parsed_.begin());
+    auto model = std::make_shared<const engine::EngineModel>(std::move(*loaded.engine));
+    parsed_[ref.sha256()] = model;
+    return model;
+  }
+
+ private:
+  dds::ModelCache documents_;
+  std::map<std::string, EnginePtr> parsed_;
+};
+
 int Main(int argc, char** argv) {
   using Server = dds::RequestServer<v1::EngineRequest, v1::EngineRequestPubSubType, v1::EngineReply,
                                     v1::EngineReplyPubSubType>;
   dds::ServiceSpec spec;
   spec.role = "engine";
-  spec.description = "hector engine service";
+  spec.description = "hector engine service (turboshaft gas path with component maps)";
   spec.make_servers = [](dds::Participant& participant, dds::WorkQueue& queue,
                          const std::string& instance) {
+    auto cache = std::make_shared<EngineCache>(participant);
     std::vector<std::unique_ptr<dds::ServerBase>> servers;
     servers.push_back(std::make_unique<Server>(
         participant, queue, dds::topics::kEngineRequest, dds::topics::kEngineReply, instance,
-        dds::MakeNotImplementedHandler<v1::EngineRequest, v1::EngineReply>("engine")));
+        [cache](const v1::EngineRequest& request, v1::EngineReply& reply) -> Status {
+          if (request.points().empty()) return {StatusCode::kOk, "ready"};
+          auto got = request.engine().sha256().empty()
+                         ? std::variant<EnginePtr, Status>(Status{
+                               StatusCode::kBadRequest,
+                               "the request names no engine (ModelRef.sha256 is empty)"})
+                         : cache->Get(request.engine());
+          if (auto* s = std::get_if<Status>(&got)) {
+            reply.points().resize(request.points().size());
+            for (auto& p : reply.points()) p.status(dds::ToWire(*s));
+            return *s;
+          }
+          return engine::SolveEngineBatch(*std::get<EnginePtr>(got), request, reply);
+        }));
     return servers;
   };
   return dds::RunService(argc, argv, spec);
 }
+
 }  // namespace
 }  // namespace hector
 

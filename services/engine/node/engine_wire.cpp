@@ -1,0 +1,138 @@
+#include "engine_wire.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "hector/common/errors.hpp"
+#include "hector/dds/convert.hpp"
+#include "hector/engine/off_design.hpp"
+
+namespace hector::engine {
+
+namespace {
+
+v1::SolverSummary ToWire(const Summary& s, double wall_time_s) {
+  v1::SolverSummary w;
+  switch (s.status) {
+    case Summary::Status::kConverged: w.termination(v1::kTerminationConverged); break;
+    case Summary::Status::kNoConvergence: w.termination(v1::kTerminationNoConvergence); break;
+    case Summary::Status::kFailure: w.termination(v1::kTerminationFailure); break;
+  }
+  w.iterations(static_cast<std::uint32_t>(s.iterations));
+  w.final_residual(s.final_residual);
+  w.wall_time_s(wall_time_s);
+  w.message(s.message);
+  return w;
+}
+
+v1::ComponentPoint ToWire(const ComponentOperatingPoint& c) {
+  v1::ComponentPoint w;
+  w.name(c.name);
+  w.corrected_speed(c.corrected_speed);
+  w.corrected_flow_kg_per_s(c.corrected_flow_kg_per_s);
+  w.pressure_ratio(c.pressure_ratio);
+  w.efficiency(c.efficiency);
+  w.beta(c.beta);
+  w.surge_margin(c.surge_margin);
+  return w;
+}
+
+}  // namespace
+
+Status SolveEngineBatch(const EngineModel& engine, const v1::EngineRequest& request,
+                        v1::EngineReply& reply) {
+  Options options;
+  // Solver caps travel in the request (0 = the core's default).
+  if (request.options().max_iterations() > 0) {
+    options.max_iterations = static_cast<int>(request.options().max_iterations());
+  }
+  if (request.options().wall_time_cap_s() > 0.0) {
+    options.max_wall_time_s = request.options().wall_time_cap_s();
+  }
+  if (request.options().tolerance() > 0.0) options.tolerance = request.options().tolerance();
+  std::string why;
+  reply.points().resize(request.points().size());
+  if (!options.IsValid(&why)) {
+    Status bad{StatusCode::kBadRequest, "solver options: " + why};
+    for (auto& p : reply.points()) p.status(dds::ToWire(bad));
+    return bad;
+  }
+  std::size_t bad_points = 0;
+  Status first_problem;
+  const auto n_unknowns = static_cast<std::size_t>(engine.unknown_count());
+  for (std::size_t i = 0; i < request.points().size(); ++i) {
+    const auto& in = request.points()[i];
+    auto& out = reply.points()[i];
+    Status status;
+    const std::string where = "point " + std::to_string(i) + ": ";
+    if (!std::isfinite(in.shaft_power_W()) || !(in.shaft_power_W() > 0.0)) {
+      status = {StatusCode::kBadRequest, where + "shaft_power_W must be finite and > 0"};
+    } else if (!std::isfinite(in.altitude_m()) || in.altitude_m() < -500.0 ||
+               in.altitude_m() > 11000.0) {
+      status = {StatusCode::kBadRequest, where + "altitude_m must be in [-500, 11000] m"};
+    } else if (!std::isfinite(in.mach()) || in.mach() < 0.0 || in.mach() > 0.6) {
+      status = {StatusCode::kBadRequest, where + "mach must be in [0, 0.6]"};
+    } else if (!std::isfinite(in.isa_dev_K()) || std::abs(in.isa_dev_K()) > 60.0) {
+      status = {StatusCode::kBadRequest, where + "isa_dev_K must be in [-60, 60] K"};
+    } else if (!in.warm_start().empty() && in.warm_start().size() != n_unknowns) {
+      status = {StatusCode::kBadRequest,
+                where + "warm_start has " + std::to_string(in.warm_start().size()) +
+                    " values, this engine has " + std::to_string(n_unknowns) + " unknowns"};
+    }
+    out.shaft_power_W(in.shaft_power_W());
+    if (status.ok()) {
+      std::optional<std::vector<double>> warm;
+      if (!in.warm_start().empty()) {
+        warm = std::vector<double>(in.warm_start().begin(), in.warm_start().end());
+      }
+      const auto t0 = std::chrono::steady_clock::now();
+      EngineResult r;
+      try {
+        r = SolveOffDesign(engine, {in.altitude_m(), in.mach(), in.isa_dev_K()},
+                           in.shaft_power_W(), options, warm);
+      } catch (const ModelError& err) {
+        r.summary.status = Summary::Status::kFailure;
+        r.summary.message = err.what();
+      }
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const auto& s = r.state;
+      out.shaft_power_W(s.shaft_power_W);
+      out.fuel_flow_kg_per_s(s.fuel_flow_kg_per_s);
+      out.inlet_flow_kg_per_s(s.w2_kg_per_s);
+      out.sfc_kg_per_J(r.sfc_kg_per_J);
+      out.p3_Pa(s.pt3_Pa);
+      out.t3_K(s.tt3_K);
+      out.w3_kg_per_s(s.w_liner_kg_per_s);
+      out.t4_K(s.tt4_K);
+      out.tot_K(s.tt45_K);
+      out.opr(s.opr);
+      out.n1_rpm(s.n1_rpm);
+      out.n1_pct(100.0 * s.n1_rpm / engine.definition.n1_design_rpm);
+      out.components().clear();
+      for (const auto& c : s.components) out.components().push_back(ToWire(c));
+      out.converged(r.converged());
+      out.iterations(static_cast<std::uint32_t>(r.summary.iterations));
+      out.flags(r.flags);
+      out.summary(ToWire(r.summary, wall));
+      out.warm_start().assign(r.unknowns.begin(), r.unknowns.end());
+      if (!r.converged()) {
+        status = {r.summary.status == Summary::Status::kNoConvergence ? StatusCode::kNoConvergence
+                                                                      : StatusCode::kFailed,
+                  where + r.summary.message};
+      }
+    }
+    out.status(dds::ToWire(status));
+    if (!status.ok()) {
+      if (bad_points == 0) first_problem = status;
+      ++bad_points;
+    }
+  }
+  if (bad_points == 0) return {StatusCode::kOk, ""};
+  first_problem.message = std::to_string(bad_points) + " of " +
+                          std::to_string(request.points().size()) +
+                          " point(s) not solved; first: " + first_problem.message;
+  return first_problem;
+}
+
+}  // namespace hector::engine

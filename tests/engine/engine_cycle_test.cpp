@@ -1,0 +1,280 @@
+// Engine cycle (issue 6): combustor mass and energy balance, shaft work balances recomputed from
+// the converged stations with the public gas-property functions, design point -> off-design at
+// the design power returns the design point, limits flagged with their margins, the resolved model
+// text and the document diagnostics.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "hector/common/errors.hpp"
+#include "hector/common/sha256.hpp"
+#include "hector/common/units.hpp"
+#include "hector/engine/engine_loader.hpp"
+#include "hector/engine/gas_properties.hpp"
+#include "hector/engine/off_design.hpp"
+
+namespace hector::engine {
+namespace {
+
+const EngineModel& C20b() {
+  static const EngineModel m = [] {
+    auto loaded = LoadEngineModel(HECTOR_C20B_FILE);
+    for (const auto& d : loaded.diagnostics) ADD_FAILURE() << d.ToString();
+    if (!loaded.engine) throw std::runtime_error("C20B does not load");
+    return *loaded.engine;
+  }();
+  return m;
+}
+
+const EngineModel& Pycycle() {
+  static const EngineModel m = [] {
+    auto loaded = LoadEngineModel(HECTOR_PYCYCLE_FILE);
+    for (const auto& d : loaded.diagnostics) ADD_FAILURE() << d.ToString();
+    if (!loaded.engine) throw std::runtime_error("pyCycle case does not load");
+    return *loaded.engine;
+  }();
+  return m;
+}
+
+constexpr double kDatum_K = 288.15;
+
+double Sensible(double t_K, double far) {
+  return Enthalpy_J_per_kg(t_K, far) - Enthalpy_J_per_kg(kDatum_K, far);
+}
+
+// Converged points of the C20B at several powers and ambient states.
+std::vector<EngineResult> C20bPoints() {
+  const auto& m = C20b();
+  std::vector<EngineResult> out;
+  for (double frac : {1.0, 0.7, 0.4, 0.15}) {
+    for (AmbientCondition a : {AmbientCondition{0, 0, 0}, AmbientCondition{1500, 0.15, 20}}) {
+      auto r = SolveOffDesign(m, a, frac * m.references.shaft_power_W);
+      EXPECT_TRUE(r.converged()) << frac << " " << a.altitude_m << ": " << r.summary.BriefReport();
+      if (r.converged()) out.push_back(r);
+    }
+  }
+  return out;
+}
+
+TEST(EngineCycle, CombustorMassAndEnergyBalanceClose) {
+  const auto& m = C20b();
+  const double lhv = m.definition.combustor.lhv_J_per_kg;
+  for (const auto& r : C20bPoints()) {
+    const auto& s = r.state;
+    // Mass: liner air + bypass = compressor delivery; products + bypass = GG rotor flow.
+    EXPECT_NEAR(s.w_liner_kg_per_s + s.w_bypass_kg_per_s, s.w2_kg_per_s, 1e-12);
+    EXPECT_NEAR(s.w_liner_kg_per_s + s.fuel_flow_kg_per_s + s.w_bypass_kg_per_s, s.w41_kg_per_s,
+                1e-12);
+    EXPECT_NEAR(s.far4, s.fuel_flow_kg_per_s / s.w_liner_kg_per_s, 1e-15);
+    // Energy on sensible enthalpies (datum 288.15 K, fuel at the datum):
+    // W_air hs(T3) + eta_b Wf LHV = (W_air + Wf) hs(T4, FAR).
+    const double in = s.w_liner_kg_per_s * Sensible(s.tt3_K, 0.0) +
+                      s.combustion_efficiency * s.fuel_flow_kg_per_s * lhv;
+    const double out = (s.w_liner_kg_per_s + s.fuel_flow_kg_per_s) * Sensible(s.tt4_K, s.far4);
+    EXPECT_NEAR(out / in, 1.0, 1e-9);
+    // Re-entry mixing before the GG rotor conserves total enthalpy.
+    const double h_mix = s.w41_kg_per_s * Enthalpy_J_per_kg(s.tt41_K, s.far41);
+    const double h_parts =
+        (s.w_liner_kg_per_s + s.fuel_flow_kg_per_s) * Enthalpy_J_per_kg(s.tt4_K, s.far4) +
+        s.w_bypass_kg_per_s * Enthalpy_J_per_kg(s.tt3_K, 0.0);
+    EXPECT_NEAR(h_mix / h_parts, 1.0, 1e-9);
+    // eta_b of the loading model at the design point and >= its floor everywhere.
+    EXPECT_GE(s.combustion_efficiency, m.definition.combustor.min_efficiency);
+    EXPECT_LE(s.combustion_efficiency, 1.0);
+  }
+}
+
+TEST(EngineCycle, ShaftWorkBalancesHoldAtEveryConvergedPoint) {
+  const auto& m = C20b();
+  const auto& d = m.definition;
+  for (const auto& r : C20bPoints()) {
+    const auto& s = r.state;
+    // Both compressors pass W2 (no interstage bleed): their work is W2 [h(T3) - h(T2)].
+    const double w_c = s.w2_kg_per_s * (Enthalpy_J_per_kg(s.tt3_K, 0.0) -
+                                         Enthalpy_J_per_kg(s.tt2_K, 0.0));
+    const double w_t = s.w41_kg_per_s * (Enthalpy_J_per_kg(s.tt41_K, s.far41) -
+                                          Enthalpy_J_per_kg(s.tt45_K, s.far41));
+    EXPECT_NEAR(w_t * d.gg_mechanical_efficiency / w_c, 1.0, 1e-8) << s.shaft_power_W;
+    // PT: output-shaft power = W45 [h(T45) - h(T5)] x gearbox efficiency.
+    const double w_pt = s.w45_kg_per_s * (Enthalpy_J_per_kg(s.tt45_K, s.far45) -
+                                           Enthalpy_J_per_kg(s.tt5_K, s.far45));
+    EXPECT_NEAR(w_pt * d.gearbox_efficiency / s.shaft_power_W, 1.0, 1e-9);
+    // Pressure chain: OPR = product of the compressor PRs x interstage duct.
+    ASSERT_EQ(s.components.size(), 4u);
+    EXPECT_NEAR(s.opr, s.components[0].pressure_ratio * s.components[1].pressure_ratio *
+                           (1.0 - d.interstage_duct_loss_fraction),
+                1e-12 * s.opr);
+    // Exhaust flow through the design area equals the PT flow.
+    EXPECT_NEAR(s.exhaust_flow_kg_per_s / s.w45_kg_per_s, 1.0, 1e-8);
+  }
+}
+
+TEST(EngineCycle, IsentropicCompressionAndExpansionStepsRoundTrip) {
+  // The element chain uses the entropy function: an ideal compression by the OPR followed by an
+  // ideal expansion by the same ratio returns to the start temperature.
+  for (double t : {250.0, 288.15, 320.0}) {
+    auto up = IsentropicTemperature(t, 0.0, 7.1);
+    ASSERT_TRUE(up.converged());
+    auto down = IsentropicTemperature(up.t_K, 0.0, 1.0 / 7.1);
+    ASSERT_TRUE(down.converged());
+    EXPECT_NEAR(down.t_K, t, 1e-9 * t);
+  }
+}
+
+TEST(EngineCycle, OffDesignAtDesignPowerReturnsTheDesignPoint) {
+  for (const EngineModel* m : {&C20b(), &Pycycle()}) {
+    const auto& dp = m->design;
+    // From a perturbed start (5 % on every unknown) and from a converged part-power point.
+    std::vector<double> perturbed = m->design_unknowns;
+    for (auto& x : perturbed) x *= 1.05;
+    auto part = SolveOffDesign(*m, m->definition.design_ambient, 0.6 * m->references.shaft_power_W);
+    ASSERT_TRUE(part.converged()) << part.summary.BriefReport();
+    for (const auto& warm : {perturbed, part.unknowns}) {
+      auto r = SolveOffDesign(*m, m->definition.design_ambient, m->references.shaft_power_W, {},
+                              warm);
+      ASSERT_TRUE(r.converged()) << m->definition.name << ": " << r.summary.BriefReport();
+      EXPECT_GT(r.summary.iterations, 0);
+      const auto& s = r.state;
+      EXPECT_NEAR(s.fuel_flow_kg_per_s / dp.fuel_flow_kg_per_s, 1.0, 1e-7);
+      EXPECT_NEAR(s.w2_kg_per_s / dp.w2_kg_per_s, 1.0, 1e-7);
+      EXPECT_NEAR(s.tt4_K / dp.tt4_K, 1.0, 1e-7);
+      EXPECT_NEAR(s.tt45_K / dp.tt45_K, 1.0, 1e-7);
+      EXPECT_NEAR(s.opr / dp.opr, 1.0, 1e-7);
+      EXPECT_NEAR(s.n1_rpm / m->definition.n1_design_rpm, 1.0, 1e-7);
+      for (std::size_t i = 0; i < r.unknowns.size(); ++i) {
+        EXPECT_NEAR(r.unknowns[i], m->design_unknowns[i], 1e-6) << i;
+      }
+    }
+  }
+}
+
+TEST(EngineCycle, WarmStartConvergesInFewerIterationsThanCold) {
+  const auto& m = C20b();
+  auto a = SolveOffDesign(m, {0, 0, 0}, 200e3);
+  ASSERT_TRUE(a.converged());
+  auto cold = SolveOffDesign(m, {0, 0, 0}, 190e3);
+  auto warm = SolveOffDesign(m, {0, 0, 0}, 190e3, {}, a.unknowns);
+  ASSERT_TRUE(cold.converged());
+  ASSERT_TRUE(warm.converged());
+  EXPECT_LT(warm.summary.iterations, cold.summary.iterations);
+  EXPECT_NEAR(warm.state.fuel_flow_kg_per_s / cold.state.fuel_flow_kg_per_s, 1.0, 1e-8);
+}
+
+TEST(EngineCycle, LimitsComeBackFlaggedWithMargins) {
+  // The C20B's model design TOT (T45) is above the 1083 K red line by less than the 100 K
+  // threshold, so the real red line is used and the design point is flagged.
+  const auto& base = C20b();
+  EXPECT_FALSE(base.tot_limit_relative);
+  EXPECT_DOUBLE_EQ(base.tot_limit_K, base.definition.limits.tot_max_K);
+  auto dp = SolveOffDesign(base, {0, 0, 0}, base.references.shaft_power_W);
+  ASSERT_TRUE(dp.converged());
+  EXPECT_TRUE(dp.flags & kFlagTotLimit) << dp.reasons;
+  EXPECT_NEAR(dp.margins.tot_K, base.tot_limit_K - dp.state.tt45_K, 1e-9);
+  EXPECT_LT(dp.margins.tot_K, 0.0);
+  // A part-power point is inside every limit: no limit flag, positive margins.
+  auto part = SolveOffDesign(base, {0, 0, 0}, 0.6 * base.references.shaft_power_W);
+  ASSERT_TRUE(part.converged());
+  EXPECT_EQ(part.flags & (kFlagTetLimit | kFlagTotLimit | kFlagN1Limit | kFlagTorqueLimit), 0u)
+      << part.reasons;
+  EXPECT_GT(part.margins.tot_K, 0.0);
+  EXPECT_GT(part.margins.t4_K, 0.0);
+  EXPECT_GT(part.margins.n1_pct, 0.0);
+  EXPECT_GT(part.margins.torque_N_m, 0.0);
+  // Tighter limits on a copy: each flag fires and the margin is limit minus value.
+  EngineModel m = base;
+  m.definition.limits.t4_max_K = part.state.tt4_K - 10.0;
+  m.definition.limits.n1_max_pct = 100.0 * part.state.n1_rpm / m.definition.n1_design_rpm - 1.0;
+  m.definition.limits.torque_max_N_m = part.torque_N_m - 5.0;
+  m.definition.limits.surge_margin_min = 0.99;
+  m.tot_limit_K = part.state.tt45_K - 3.0;
+  EngineResult r = part;
+  AssessLimits(m, &r);
+  EXPECT_TRUE(r.flags & kFlagTetLimit);
+  EXPECT_TRUE(r.flags & kFlagTotLimit);
+  EXPECT_TRUE(r.flags & kFlagN1Limit);
+  EXPECT_TRUE(r.flags & kFlagTorqueLimit);
+  EXPECT_TRUE(r.flags & kFlagSurgeMargin);
+  EXPECT_NEAR(r.margins.t4_K, -10.0, 1e-9);
+  EXPECT_NEAR(r.margins.tot_K, -3.0, 1e-9);
+  EXPECT_NEAR(r.margins.n1_pct, -1.0, 1e-9);
+  EXPECT_NEAR(r.margins.torque_N_m, -5.0, 1e-9);
+}
+
+TEST(EngineCycle, PowerAvailableStopsAtALimit) {
+  const auto& m = C20b();
+  auto pa = SolvePowerAvailable(m, {0, 0, 0});
+  ASSERT_TRUE(pa.converged()) << pa.summary.BriefReport();
+  const auto& s = pa.point.state;
+  const double n1_pct = 100.0 * s.n1_rpm / m.definition.n1_design_rpm;
+  // At the limit that binds, the others inside.
+  if (pa.limiting == "tot") {
+    EXPECT_NEAR(s.tt45_K, m.tot_limit_K, 1e-3);
+    EXPECT_LE(n1_pct, m.definition.limits.n1_max_pct + 1e-6);
+  } else if (pa.limiting == "n1") {
+    EXPECT_NEAR(n1_pct, m.definition.limits.n1_max_pct, 1e-4);
+    EXPECT_LE(s.tt45_K, m.tot_limit_K + 1e-6);
+  } else {
+    EXPECT_EQ(pa.limiting, "tet");
+  }
+  // The design TOT is above the red line, so less than the design power is available at SLS.
+  EXPECT_LT(pa.shaft_power_W, m.references.shaft_power_W);
+  EXPECT_NEAR(pa.point.state.shaft_power_W, pa.shaft_power_W, 1e-6 * pa.shaft_power_W);
+}
+
+TEST(EngineCycle, BadInputsAreModelErrors) {
+  const auto& m = C20b();
+  EXPECT_THROW(SolveOffDesign(m, {0, 0, 0}, 1e5, {}, std::vector<double>{1.0, 2.0}), ModelError);
+  EXPECT_THROW(SolveOffDesign(m, {0, 0, 0}, NAN), ModelError);
+  Options bad;
+  bad.max_iterations = 0;
+  EXPECT_THROW(SolveOffDesign(m, {0, 0, 0}, 1e5, bad), ModelError);
+}
+
+TEST(EngineDocument, ResolvedTextIsSelfContainedAndStable) {
+  auto a = ResolveEngineDocument(HECTOR_C20B_FILE);
+  ASSERT_TRUE(a.ok());
+  auto b = ResolveEngineDocument(HECTOR_C20B_FILE);
+  EXPECT_EQ(Sha256Hex(a.text), Sha256Hex(b.text));
+  // The identity depends on the content, not on the path used to reach the document.
+  auto c = ResolveEngineDocument(std::string(HECTOR_DATA_ENGINES_DIR) +
+                                 "/../engines/./allison-250-c20b.textproto");
+  ASSERT_TRUE(c.ok());
+  EXPECT_EQ(Sha256Hex(a.text), Sha256Hex(c.text));
+  EXPECT_NE(a.text.find("AXI5"), std::string::npos);            // map JSON inlined
+  EXPECT_EQ(a.text.find("calibration_file"), std::string::npos);  // calibration merged
+  // Parsed without any file access (no base directory): the same design as from the file.
+  auto parsed = ParseEngineModel("inline", a.text);
+  ASSERT_TRUE(parsed.engine);
+  EXPECT_DOUBLE_EQ(parsed.engine->design.fuel_flow_kg_per_s, C20b().design.fuel_flow_kg_per_s);
+}
+
+TEST(EngineDocument, DiagnosticsNameFileLineAndField) {
+  std::ifstream in(HECTOR_PYCYCLE_FILE);
+  std::stringstream buf;
+  buf << in.rdbuf();
+  std::string text = buf.str();
+  const std::string key = "efficiency_scale: 1.0";
+  auto pos = text.find(key);
+  ASSERT_NE(pos, std::string::npos);
+  text.replace(pos, key.size(), "efficiency_scale: 0.5");
+  auto loaded = ParseEngineModel("doc.textproto", text, HECTOR_DATA_ENGINES_DIR);
+  EXPECT_FALSE(loaded.engine);
+  bool found = false;
+  for (const auto& d : loaded.diagnostics) {
+    auto s = d.ToString();
+    if (s.find("calibration.efficiency_scale") != std::string::npos &&
+        s.find("doc.textproto:") == 0 && d.where.line > 1) {
+      found = true;
+    }
+  }
+  EXPECT_TRUE(found);
+  auto missing = LoadEngineModel("/nonexistent/engine.textproto");
+  ASSERT_FALSE(missing.diagnostics.empty());
+  EXPECT_NE(missing.diagnostics[0].ToString().find("/nonexistent/engine.textproto"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace hector::engine
