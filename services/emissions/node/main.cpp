@@ -1,26 +1,82 @@
-// hector-emissions: serves hector/v1/emissions/request. Until the emissions physics lands every point is
-// answered kUnavailable "model not implemented"; an empty batch is a readiness ping (kOk).
+// hector-emissions: serves hector/v1/emissions/request with the stirred-reactor chain of the
+// emissions core. The combustor travels as data: the request names the resolved combustor model
+// (combustor + calibration + thermo text, hector.doc.ResolvedCombustor) by {kind, name, sha256};
+// a missing document is fetched by hash from the document holder and cached (LRU, ModelCache),
+// then parsed once per hash. An empty batch is a readiness ping (kOk).
+#include <map>
+#include <memory>
+#include <mutex>
+#include <variant>
+
 #include "emissions_msgsPubSubTypes.h"
+#include "emissions_wire.hpp"
+#include "hector/dds/model_store.hpp"
 #include "hector/dds/service_main.hpp"
+#include "hector/emissions/combustor_loader.hpp"
 
 namespace hector {
 namespace {
+
+using CombustorPtr = std::shared_ptr<const emissions::CombustorModel>;
+
+/// Parsed combustor models by document hash (bounded like the document cache).
+class CombustorCache {
+ public:
+  explicit CombustorCache(dds::Participant& participant) : documents_(participant) {}
+  std::variant<CombustorPtr, Status> Get(const v1::ModelRef& ref) {
+    if (auto it = parsed_.find(ref.sha256()); it != parsed_.end()) return it->second;
+    auto got = documents_.Get(ref);
+    if (auto* s = std::get_if<Status>(&got)) return *s;
+    const auto& doc = *std::get<std::shared_ptr<const dds::ModelDocument>>(got);
+    auto loaded =
+        emissions::ParseResolvedCombustor(ref.name() + "@" + ref.sha256().substr(0, 12), doc.text);
+    if (!loaded.ok()) {
+      std::string why;
+      for (const auto& d : loaded.diagnostics) why += (why.empty() ? "" : "; ") + d.ToString();
+      return Status{StatusCode::kBadRequest, "combustor model does not load: " + why};
+    }
+    if (parsed_.size() >= 32) parsed_.erase(parsed_.begin());
+    auto model = std::make_shared<const emissions::CombustorModel>(*loaded.model);
+    parsed_[ref.sha256()] = model;
+    return model;
+  }
+
+ private:
+  dds::ModelCache documents_;
+  std::map<std::string, CombustorPtr> parsed_;
+};
+
 int Main(int argc, char** argv) {
-  using Server = dds::RequestServer<v1::EmissionsRequest, v1::EmissionsRequestPubSubType, v1::EmissionsReply,
-                                    v1::EmissionsReplyPubSubType>;
+  using Server = dds::RequestServer<v1::EmissionsRequest, v1::EmissionsRequestPubSubType,
+                                    v1::EmissionsReply, v1::EmissionsReplyPubSubType>;
   dds::ServiceSpec spec;
   spec.role = "emissions";
-  spec.description = "hector emissions service";
+  spec.description = "hector emissions service (four-zone stirred-reactor chain, NOx kinetics)";
   spec.make_servers = [](dds::Participant& participant, dds::WorkQueue& queue,
                          const std::string& instance) {
+    auto cache = std::make_shared<CombustorCache>(participant);
     std::vector<std::unique_ptr<dds::ServerBase>> servers;
     servers.push_back(std::make_unique<Server>(
         participant, queue, dds::topics::kEmissionsRequest, dds::topics::kEmissionsReply, instance,
-        dds::MakeNotImplementedHandler<v1::EmissionsRequest, v1::EmissionsReply>("emissions")));
+        [cache](const v1::EmissionsRequest& request, v1::EmissionsReply& reply) -> Status {
+          if (request.points().empty()) return {StatusCode::kOk, "ready"};
+          auto got = request.combustor().sha256().empty()
+                         ? std::variant<CombustorPtr, Status>(Status{
+                               StatusCode::kBadRequest,
+                               "the request names no combustor model (ModelRef.sha256 is empty)"})
+                         : cache->Get(request.combustor());
+          if (auto* s = std::get_if<Status>(&got)) {
+            reply.points().resize(request.points().size());
+            for (auto& p : reply.points()) p.status(dds::ToWire(*s));
+            return *s;
+          }
+          return emissions::SolveEmissionsBatch(*std::get<CombustorPtr>(got), request, reply);
+        }));
     return servers;
   };
   return dds::RunService(argc, argv, spec);
 }
+
 }  // namespace
 }  // namespace hector
 

@@ -1,0 +1,116 @@
+#include "emissions_wire.hpp"
+
+#include <chrono>
+#include <exception>
+#include <optional>
+
+#include "hector/dds/convert.hpp"
+
+namespace hector::emissions {
+
+namespace {
+
+v1::SolverSummary ToWire(const ChainSummary& s, double wall_time_s) {
+  v1::SolverSummary w;
+  switch (s.termination) {
+    case Termination::kConverged:
+      w.termination(v1::kTerminationConverged);
+      break;
+    case Termination::kNoConvergence:
+      w.termination(v1::kTerminationNoConvergence);
+      break;
+    case Termination::kFailure:
+      w.termination(v1::kTerminationFailure);
+      break;
+  }
+  w.iterations(static_cast<std::uint32_t>(s.iterations));
+  w.final_residual(s.final_residual);
+  w.wall_time_s(wall_time_s);
+  w.message(s.message);
+  return w;
+}
+
+void AnswerAll(const v1::EmissionsRequest& request, v1::EmissionsReply& reply, const Status& s) {
+  reply.points().resize(request.points().size());
+  for (auto& p : reply.points()) p.status(dds::ToWire(s));
+}
+
+}  // namespace
+
+Status SolveEmissionsBatch(const CombustorModel& model, const v1::EmissionsRequest& request,
+                           v1::EmissionsReply& reply) {
+  ChainOptions options;
+  if (request.options().max_iterations() > 0) {
+    options.equilibrium.max_iterations = static_cast<int>(request.options().max_iterations());
+  }
+  if (request.options().tolerance() > 0.0) {
+    options.equilibrium.composition_tolerance = request.options().tolerance();
+  }
+  std::string why;
+  if (!options.IsValid(&why)) {
+    Status bad{StatusCode::kBadRequest, "solver options: " + why};
+    AnswerAll(request, reply, bad);
+    return bad;
+  }
+  std::optional<ReactorChain> chain;
+  try {
+    chain.emplace(model);
+  } catch (const std::exception& e) {
+    Status bad{StatusCode::kBadRequest, std::string("combustor model: ") + e.what()};
+    AnswerAll(request, reply, bad);
+    return bad;
+  }
+  reply.points().resize(request.points().size());
+  std::size_t bad_points = 0;
+  Status first_problem;
+  for (std::size_t i = 0; i < request.points().size(); ++i) {
+    const auto& in = request.points()[i];
+    auto& out = reply.points()[i];
+    const ChainInlet inlet{in.p3_Pa(), in.t3_K(), in.w3_kg_per_s(), in.fuel_flow_kg_per_s()};
+    const std::vector<double> warm(in.warm_start().begin(), in.warm_start().end());
+    const auto t0 = std::chrono::steady_clock::now();
+    const ChainResult r = chain->Evaluate(inlet, options, warm);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    Status status;
+    if (r.summary.converged()) {
+      out.ei_nox_g_per_kg(r.ei_nox_g_per_kg);
+      out.ei_co2_g_per_kg(r.ei_co2_g_per_kg);
+      out.ei_h2o_g_per_kg(r.ei_h2o_g_per_kg);
+      out.co_resolved(r.co_resolved);
+      out.ei_co_g_per_kg(0.0);
+      out.exit_T_K(r.exit_T_K);
+      for (const auto& z : r.zones) {
+        v1::ZoneResult w;
+        w.name(z.name);
+        w.T_K(z.temperature_K);
+        w.phi(z.phi);
+        w.residence_time_s(z.residence_time_s);
+        out.zones().push_back(w);
+      }
+      out.warm_start().assign(r.warm_start.begin(), r.warm_start.end());
+    } else {
+      const StatusCode code = r.bad_input    ? StatusCode::kBadRequest
+                              : r.infeasible ? StatusCode::kInfeasible
+                              : r.summary.termination == Termination::kNoConvergence
+                                  ? StatusCode::kNoConvergence
+                                  : StatusCode::kFailed;
+      status = {code, "point " + std::to_string(i) + ": " + r.summary.message};
+    }
+    out.converged(r.summary.converged());
+    out.iterations(static_cast<std::uint32_t>(r.summary.iterations));
+    out.summary(ToWire(r.summary, wall));
+    out.status(dds::ToWire(status));
+    if (!status.ok()) {
+      if (bad_points == 0) first_problem = status;
+      ++bad_points;
+    }
+  }
+  if (bad_points == 0) return {StatusCode::kOk, ""};
+  first_problem.message = std::to_string(bad_points) + " of " +
+                          std::to_string(request.points().size()) +
+                          " point(s) not evaluated; first: " + first_problem.message;
+  return first_problem;
+}
+
+}  // namespace hector::emissions
