@@ -134,8 +134,8 @@ TEST(TrimCore, ResidualsReevaluatedIndependently) {
         w[i] = down[i] * fc.turn_rate_rad_per_s;
         f[i] = fc.gross_mass_kg * g * down[i];
       }
-      for (const Load* l :
-           {&e.main_rotor, &e.tail_rotor, &e.fuselage, &e.stabiliser, &e.fin, &e.download}) {
+      for (const Load* l : {&e.main_rotor, &e.tail_rotor, &e.fuselage, &e.stabiliser, &e.fin,
+                            &e.download, &e.intake_momentum}) {
         const Vec3 rxf = Cross(l->point_m, l->force_N);
         for (int i = 0; i < 3; ++i) {
           f[i] += l->force_N[i];
@@ -266,6 +266,73 @@ TEST(TrimCore, WarmStartConvergesFasterToTheSamePoint) {
   EXPECT_LT(warm.summary.iterations, cold.summary.iterations);
   const auto xc = cold.controls.AsArray(), xw = warm.controls.AsArray();
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(xw[i], xc[i], 1e-7);
+}
+
+TEST(TrimCore, BroydenUpdatesReachTheSamePointAsFullNewton) {
+  // Broyden rank-1 updates after the first difference Jacobian (the default) against a fresh
+  // difference Jacobian at every iteration: the same trim to well inside the solver tolerance.
+  const auto& a = Bo105();
+  Options broyden, newton;
+  newton.broyden_updates = false;
+  for (double kt : {0.0, 30.0, 80.0, 120.0}) {
+    auto fc = Level(kt);
+    if (kt == 80.0) fc.turn_rate_rad_per_s = 5.0 * kDeg;
+    const auto rb = Trim(a, fc, broyden), rn = Trim(a, fc, newton);
+    ASSERT_TRUE(rb.converged() && rn.converged()) << kt << " kt";
+    const auto xb = rb.controls.AsArray(), xn = rn.controls.AsArray();
+    for (int i = 0; i < 6; ++i) EXPECT_NEAR(xb[i], xn[i], 1e-8) << kt << " kt, unknown " << i;
+    EXPECT_NEAR(rb.power.total_W / rn.power.total_W, 1.0, 1e-8) << kt << " kt";
+  }
+}
+
+TEST(TrimCore, RotorInnerIterationConvergesFromTheStatelessStart) {
+  // The flap/inflow iteration of one evaluation (stateless start, as Evaluate does) reaches its
+  // tolerance before its cap at every speed — in hover too, where an annulus carrying almost no
+  // thrust (h = λ|λ|) once made a relaxed fixed point cycle.
+  const auto& a = Bo105();
+  Options o;
+  for (double kt = 0.0; kt <= 140.0; kt += 20.0) {
+    const auto fc = Level(kt);
+    const auto r = Trim(a, fc, o);
+    ASSERT_TRUE(r.converged()) << kt << " kt";
+    const auto e = Evaluate(a, fc, r.controls, o.rotor);
+    EXPECT_LT(e.rotor_inner_iterations, kRotorInnerIterationCap) << kt << " kt";
+    for (int i = 0; i < 6; ++i) EXPECT_LT(std::abs(e.residual[i]), 1e-8) << kt << " kt";
+  }
+}
+
+TEST(TrimCore, IntakeMomentumDrag) {
+  // Off by default; on, a drag n ṁ V along the free stream at the CG, which the rotor pays for:
+  // the extra main-rotor power is the parasite power ΔD V over the rotor's propulsive
+  // efficiency (<= 1), plus the small profile/induced change from the extra disc tilt.
+  const auto& a = Bo105();
+  Options o;
+  const auto fc = Level(80.0);
+  const auto off = Trim(a, fc, o);
+  ASSERT_TRUE(off.converged());
+  for (double f : off.evaluation.intake_momentum.force_N) EXPECT_EQ(f, 0.0);
+  auto with = a;
+  with.power.intake_momentum_drag = true;
+  with.power.intake_mass_flow_per_engine_kg_per_s = 1.56;  // 250-C20B design inlet flow
+  auto flow_only = a;
+  flow_only.power.intake_mass_flow_per_engine_kg_per_s = 1.56;  // switch off: no drag
+  const auto on = Trim(with, fc, o);
+  const auto still_off = Trim(flow_only, fc, o);
+  ASSERT_TRUE(on.converged() && still_off.converged());
+  EXPECT_EQ(still_off.power.total_W, off.power.total_W);
+  const double mdot = 2 * 1.56, v = fc.airspeed_m_per_s;
+  const auto& vel = on.evaluation.body_velocity_m_per_s;
+  const auto& d = on.evaluation.intake_momentum.force_N;
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(d[i], -mdot * vel[i], 1e-9);
+  EXPECT_NEAR(std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]), mdot * v, 1e-9);
+  const double ratio =
+      (on.power.main_rotor_W - off.power.main_rotor_W) / (mdot * v * v);
+  EXPECT_GT(ratio, 1.0);
+  EXPECT_LT(ratio, 1.3);
+  // Hover: no airspeed, no intake drag.
+  const auto hover = Trim(with, Level(0.0), o);
+  ASSERT_TRUE(hover.converged());
+  for (double f : hover.evaluation.intake_momentum.force_N) EXPECT_EQ(f, 0.0);
 }
 
 TEST(TrimCore, SameRequestGivesBitIdenticalResults) {

@@ -104,6 +104,8 @@ LoadedAircraft Convert(config::LoadedDocument doc, const std::string& path) {
   const auto& p = a.power_budget();
   m.power = {p.engine_count(), p.transmission_loss_fraction(), p.tail_drive_loss_fraction(),
              p.accessory_power_kw() * 1e3, p.power_available_per_engine_kw() * 1e3};
+  m.power.intake_momentum_drag = p.intake_momentum_drag();
+  m.power.intake_mass_flow_per_engine_kg_per_s = p.intake_mass_flow_per_engine_kg_per_s();
   m.delta_drag_area_m2 = a.drag_area_calibration().delta_drag_area_m2();
   m.operating_mass_kg = a.operating_mass_kg();
   m.max_takeoff_mass_kg = a.max_takeoff_mass_kg();

@@ -29,6 +29,13 @@
 //     coordinated flight, where the hub sideslip is negligible).
 // Ground effect: Cheeseman & Bennett (1955), induced velocity scaled by
 //   kG = 1 - (R / 4z)² / (1 + (μ / λi)²), z the hub height above the ground.
+// Inner solution (β0, β1c, β1s and one λi per annulus, or the single uniform λi): Newton with the
+// derivatives each pass also returns (an arrow matrix — dense flap block and borders, diagonal
+// inflow block — solved by the Schur complement on the 3x3 flap block); each annulus's momentum
+// balance is then solved exactly against its linearised blade-element thrust (robust where
+// h = λ|λ|, an almost unloaded annulus in hover); CT and the tip-loss radius for the next pass
+// are predicted from the same derivatives. From the stateless start 5–12 passes; from the state
+// of a neighbouring evaluation of the same trim solve (RotorInnerState) 1–4.
 #include "rotor.hpp"
 
 #include <algorithm>
@@ -45,6 +52,10 @@ struct Element {
   double r = 0.0;    // r/R
   double dr = 0.0;   // d(r/R)
   bool lift = true;  // inboard of the tip-loss radius
+  // Derived once per grid (Context::SetGrid): r R, ½ ρ (ΩR)² c dr R, θtw r.
+  double r_m = 0.0;
+  double q_span = 0.0;
+  double twist = 0.0;
 };
 
 /// Midpoint cells over [0, 1]; the cell containing the tip-loss radius B is split in two.
@@ -62,7 +73,9 @@ void BuildElements(int n, double tip_loss_radius, std::vector<Element>* out) {
   }
 }
 
-/// One pass over the disc at a given flap state and inflow distribution.
+/// One pass over the disc at a given flap state and inflow distribution: the loads, the flap
+/// harmonic-balance residual, the annulus thrust, and their derivatives with respect to the inner
+/// unknowns (β0, β1c, β1s and the annulus inflow λi,k) for the inner Newton iteration.
 struct PassResult {
   std::array<double, 3> flap_residual{};  // harmonic balance: mean, cos, sin
   std::vector<double> annulus_dct_dr;     // azimuth-averaged dCT/d(r/R) per element
@@ -71,6 +84,18 @@ struct PassResult {
   double torque_N_m = 0.0;
   double induced_torque_N_m = 0.0;
   double thrust_N = 0.0;
+  // Derivatives (exact for the linear/stall lift law; the drag's Mach dependence on the inflow
+  // and the cos β / sin β factors of the flap moment are left out: they only slow the Newton).
+  std::array<std::array<double, 3>, 3> dflap_dbeta{};  // d flap_residual[h] / d beta[i]
+  std::vector<std::array<double, 3>> dflap_dlambda;    // [k][h]: d flap_residual[h] / d λi,k
+  std::vector<std::array<double, 3>> dannulus_dbeta;   // [k][i]: d annulus_dct_dr[k] / d beta[i]
+  std::vector<double> dannulus_dlambda;                // [k]: d annulus_dct_dr[k] / d λi,k
+};
+
+/// Per-azimuth quantities of a pass (workspace, sized to the azimuth grid).
+struct AzimuthRow {
+  double cp, sp, b, db, ddb, theta, ut0, ur, cb, sb, wx, up0, up1;
+  double flap_moment, dfm_dup, dfm_dup_r, f_up, f_back;  // sums over the elements
 };
 
 struct Context {
@@ -82,112 +107,218 @@ struct Context {
   double lambda_beta2 = 1.0;
   double flap_scale = 0.0;     // 1 / (Iβ Ω²)
   double area_ct_scale = 0.0;  // 1 / (ρ π R² (ΩR)²)
+  double q_scale = 0.0;        // ½ ρ (ΩR)² c
+  double mach_scale = 0.0;     // ΩR / a
+  double critical_mach = 0.0;  // Mcr of the drag-rise law
   std::vector<Element> elements;
   std::vector<double> cos_psi, sin_psi;
+  mutable std::vector<AzimuthRow> rows;  // Pass workspace
+
+  void SetGrid(double tip_loss_radius) {
+    BuildElements(std::max(options->radial_stations, 4), tip_loss_radius, &elements);
+    for (Element& e : elements) {
+      e.r_m = e.r * radius;
+      e.q_span = q_scale * e.dr * radius;
+      e.twist = rotor->twist_rad * e.r;
+    }
+  }
 };
 
-/// Compressibility drag rise (Lock's fourth-power law).
-double DragRise(const MainRotorModel& r, double mach) {
-  const double mcr = r.drag_divergence_mach - std::cbrt(0.1 / 80.0);
-  if (mach <= mcr) return 0.0;
-  return r.drag_rise_coefficient * std::pow(mach - mcr, r.drag_rise_exponent);
+/// atan(x) to 1 ulp of libm (checked against std::atan on 2e7 points over 1e-6..1e6: max
+/// relative difference 2.2e-16), at a third of the cost: S. L. Moshier, Cephes Math Library
+/// (atan.c): reduction to |t| <= 0.66 and a (4,5) rational approximation in t².
+inline double Atan(double x) {
+  constexpr double kT3P8 = 2.41421356237309504880;  // tan(3π/8)
+  constexpr double kMoreBits = 6.123233995736765886130e-17;
+  const double ax = std::abs(x);
+  double y = 0.0, t = ax, extra = 0.0;
+  if (ax > kT3P8) {
+    y = 0.5 * kPi;
+    t = -1.0 / ax;
+    extra = kMoreBits;
+  } else if (ax > 0.66) {
+    y = 0.25 * kPi;
+    t = (ax - 1.0) / (ax + 1.0);
+    extra = 0.5 * kMoreBits;
+  }
+  const double z = t * t;
+  const double p = (((-8.750608600031904122785e-1 * z - 1.615753718733365076637e1) * z -
+                     7.500855792314704667340e1) * z - 1.228866684490136173410e2) * z -
+                   6.485021904942025371773e1;
+  const double q = ((((z + 2.485846490142306297962e1) * z + 1.650270098316988542046e2) * z +
+                     4.328810604912902668951e2) * z + 4.853903996359136964868e2) * z +
+                   1.945506571482613964425e2;
+  return std::copysign(y + (t * (z * p / q) + t + extra), x);
 }
 
-PassResult Pass(const Context& c, const std::array<double, 3>& beta,
-                const std::vector<double>& lambda_i, double kx, double ky, double ground_factor,
-                double ct_for_drag) {
+/// Compressibility drag rise (Lock's fourth-power law) above Mcr = Mdd - (0.1/80)^(1/3).
+double DragRise(const Context& c, double mach) {
+  if (mach <= c.critical_mach) return 0.0;
+  return c.rotor->drag_rise_coefficient *
+         std::pow(mach - c.critical_mach, c.rotor->drag_rise_exponent);
+}
+
+void Pass(const Context& c, const std::array<double, 3>& beta, const std::vector<double>& lambda_i,
+          double kx, double ky, double ground_factor, double ct_for_drag, PassResult* out_ptr) {
   const auto& rotor = *c.rotor;
-  const auto& in = *c.in;
-  PassResult out;
+  PassResult& out = *out_ptr;
   const std::size_t ne = c.elements.size();
-  out.annulus_dct_dr.assign(ne, 0.0);
+  out.annulus_dct_dr.resize(ne);
+  out.dannulus_dlambda.resize(ne);
+  out.dflap_dlambda.resize(ne);
+  out.dannulus_dbeta.resize(ne);
   const int npsi = static_cast<int>(c.cos_psi.size());
   const double nb = rotor.blade_count;
-  const double q_scale = 0.5 * in.density_kg_per_m3 * c.tip_speed * c.tip_speed * rotor.chord_m;
   const double cd0 =
       rotor.profile_drag_delta0 + rotor.profile_drag_delta2 * ct_for_drag * ct_for_drag;
-  std::array<double, 3> f{}, m{};
-  double torque = 0.0, induced_torque = 0.0, thrust = 0.0;
-  std::array<double, 3> res{};
+  const double a0 = rotor.lift_curve_slope_per_rad, as = rotor.stall_angle_rad;
+  const double stall_k = 0.5 * kPi / (0.5 * kPi - as);
+  const bool compressibility = c.options->compressibility;
+  // Azimuth-only terms first; the element loop runs radius outside, azimuth inside, so the
+  // per-annulus sums stay in registers.
+  auto& rows = c.rows;
+  rows.resize(npsi);
   for (int j = 0; j < npsi; ++j) {
-    const double cp = c.cos_psi[j], sp = c.sin_psi[j];
-    const double b = beta[0] + beta[1] * cp + beta[2] * sp;
-    const double db = -beta[1] * sp + beta[2] * cp;
-    const double ddb = -beta[1] * cp - beta[2] * sp;
-    const double theta_cyc = in.theta0_rad + in.theta1s_rad * sp + in.theta1c_rad * cp;
-    const double ut0 = c.mu_x * sp + c.mu_y * cp;
-    const double ur = c.mu_x * cp - c.mu_y * sp;
-    const double cb = std::cos(b), sb = std::sin(b);
-    double flap_moment = 0.0, fx = 0.0, fy = 0.0, fz = 0.0, tq = 0.0, itq = 0.0;
-    for (std::size_t k = 0; k < ne; ++k) {
-      const Element& e = c.elements[k];
-      const double ut = e.r + ut0;
-      const double li = lambda_i[k] * ground_factor * (1.0 + kx * e.r * cp + ky * e.r * sp);
-      const double up = li - c.mu_z - e.r * (c.p_bar * sp + c.q_bar * cp) + e.r * db + b * ur;
+    AzimuthRow& w = rows[j];
+    w.cp = c.cos_psi[j];
+    w.sp = c.sin_psi[j];
+    w.b = beta[0] + beta[1] * w.cp + beta[2] * w.sp;
+    w.db = -beta[1] * w.sp + beta[2] * w.cp;
+    w.ddb = -beta[1] * w.cp - beta[2] * w.sp;
+    w.theta = c.in->theta0_rad + c.in->theta1s_rad * w.sp + c.in->theta1c_rad * w.cp;
+    w.ut0 = c.mu_x * w.sp + c.mu_y * w.cp;
+    w.ur = c.mu_x * w.cp - c.mu_y * w.sp;
+    w.cb = std::cos(w.b);
+    w.sb = std::sin(w.b);
+    w.wx = kx * w.cp + ky * w.sp;  // skew gradient per unit r/R
+    // up = λi,k kG (1 + wx r) + up0 + up1 r
+    w.up0 = -c.mu_z + w.b * w.ur;
+    w.up1 = -(c.p_bar * w.sp + c.q_bar * w.cp) + w.db;
+    w.flap_moment = w.dfm_dup = w.dfm_dup_r = w.f_up = w.f_back = 0.0;
+  }
+  double torque = 0.0, induced_torque = 0.0;
+  for (std::size_t k = 0; k < ne; ++k) {
+    const Element& e = c.elements[k];
+    const double r = e.r, lam = lambda_i[k], q = e.q_span, r_m = e.r_m;
+    double ann = 0.0, dann = 0.0, dab0 = 0.0, dab1 = 0.0, dab2 = 0.0;
+    double dfb0 = 0.0, dfb1 = 0.0, dfb2 = 0.0, tq = 0.0, itq = 0.0;
+    for (int j = 0; j < npsi; ++j) {
+      AzimuthRow& w = rows[j];
+      const double ut = r + w.ut0;
+      const double dli = ground_factor * (1.0 + w.wx * r);  // d(local λi) / d λi,k
+      const double up = lam * dli + w.up0 + w.up1 * r;
       const double u2 = ut * ut + up * up;
+      if (u2 < 1e-24) continue;
       const double u = std::sqrt(u2);
-      if (u < 1e-12) continue;
-      double alpha = theta_cyc + rotor.twist_rad * e.r - std::atan2(up, ut);
+      // Inflow angle atan(up/ut), taken modulo π below: the same angle of attack as
+      // atan2(up, ut) (ut = 0 gives ±π/2; up = ut = 0 was skipped).
+      double alpha = w.theta + e.twist - Atan(up / ut);
       // Reversed flow: the aerofoil sees the wind from its trailing edge.
       while (alpha > 0.5 * kPi) alpha -= kPi;
       while (alpha < -0.5 * kPi) alpha += kPi;
       // Linear lift (Padfield) up to the stall angle; beyond it the lift falls to zero at
       // 90 deg as cos² (only elements next to the reversed-flow circle get there in trim).
-      double cl = 0.0;
+      double cl = 0.0, dcl = 0.0;  // dcl = d cl / d alpha
       if (e.lift) {
-        const double aa = std::abs(alpha), as = rotor.stall_angle_rad;
+        const double aa = std::abs(alpha);
         if (aa <= as) {
-          cl = rotor.lift_curve_slope_per_rad * alpha;
+          cl = a0 * alpha;
+          dcl = a0;
         } else {
-          const double c = std::cos(0.5 * kPi * (aa - as) / (0.5 * kPi - as));
-          cl = std::copysign(rotor.lift_curve_slope_per_rad * as * c * c, alpha);
+          const double x = stall_k * (aa - as);
+          const double co = std::cos(x);
+          cl = std::copysign(a0 * as * co * co, alpha);
+          dcl = -2.0 * a0 * as * co * std::sin(x) * stall_k;
         }
       }
       double cd = cd0;
-      if (c.options->compressibility) {
-        cd += DragRise(rotor, u * c.tip_speed / in.speed_of_sound_m_per_s);
-      }
-      const double qd = q_scale * u2 * e.dr * c.radius;  // dynamic pressure x chord x span
-      const double lift = qd * cl, drag = qd * cd;
-      const double f_up = (lift * ut - drag * up) / u;
-      const double f_back = (lift * up + drag * ut) / u;
-      const double r_m = e.r * c.radius;
-      flap_moment += f_up * r_m;
-      fx += f_up * sb * cp - f_back * sp;
-      fy += -f_up * sb * sp - f_back * cp;
-      fz += -f_up * cb;
-      tq += f_back * r_m;
-      itq += (lift * up / u) * r_m;
-      out.annulus_dct_dr[k] += f_up * cb / e.dr;
+      if (compressibility) cd += DragRise(c, u * c.mach_scale);
+      // Force normal to the blade: f_up = Q u (cl ut - cd up); in-plane (drag side) f_back.
+      const double normal = cl * ut - cd * up;
+      const double f_up = q * u * normal;
+      const double f_back = q * u * (cl * up + cd * ut);
+      // d f_up / d up (d alpha / d up = -ut / u²).
+      const double dfu = q * (up / u * normal + u * (-dcl * ut * ut / u2 - cd));
+      w.f_up += f_up;
+      w.f_back += f_back;
+      w.flap_moment += f_up * r_m;
+      w.dfm_dup += dfu * r_m;
+      w.dfm_dup_r += dfu * r_m * r;
+      tq += f_back;
+      itq += q * u * cl * up;
+      ann += f_up * w.cb;
+      const double dn = dfu * w.cb;  // d(normal force along the shaft) / d up
+      dann += dn * dli;
+      const double fs = f_up * w.sb;
+      // d up / d β = (ur, cp ur - r sp, sp ur + r cp)
+      dab0 += dn * w.ur - fs;
+      dab1 += dn * (w.cp * w.ur - r * w.sp) - fs * w.cp;
+      dab2 += dn * (w.sp * w.ur + r * w.cp) - fs * w.sp;
+      const double dfl = dfu * dli;
+      dfb0 += dfl;
+      dfb1 += dfl * w.cp;
+      dfb2 += dfl * w.sp;
     }
-    const double rhs = 2.0 * (c.p_bar * cp - c.q_bar * sp) + flap_moment * c.flap_scale;
-    const double resid = ddb + c.lambda_beta2 * b - rhs;
-    res[0] += resid;
-    res[1] += 2.0 * resid * cp;
-    res[2] += 2.0 * resid * sp;
-    f[0] += fx;
-    f[1] += fy;
-    f[2] += fz;
-    const double spring = rotor.hub_stiffness_N_m_per_rad * b;
-    m[0] += -spring * sp;
-    m[1] += -spring * cp;
-    torque += tq;
-    induced_torque += itq;
-    thrust += -fz;
+    const double inv_dr = 1.0 / e.dr;
+    out.annulus_dct_dr[k] = ann * inv_dr;
+    out.dannulus_dlambda[k] = dann * inv_dr;
+    out.dannulus_dbeta[k] = {dab0 * inv_dr, dab1 * inv_dr, dab2 * inv_dr};
+    // Flap residual: d/d λi,k of -flap_scale × flap moment, on the three harmonics.
+    const double fl = -c.flap_scale * r_m;
+    out.dflap_dlambda[k] = {fl * dfb0, 2.0 * fl * dfb1, 2.0 * fl * dfb2};
+    torque += tq * r_m;
+    induced_torque += itq * r_m;
   }
-  const double w = nb / npsi;  // Nb blades, azimuth average
+  std::array<double, 3> f{}, m{};
+  double thrust = 0.0;
+  std::array<double, 3> res{};
+  std::array<std::array<double, 3>, 3> dres{};
+  for (int j = 0; j < npsi; ++j) {
+    const AzimuthRow& w = rows[j];
+    const double rhs = 2.0 * (c.p_bar * w.cp - c.q_bar * w.sp) + w.flap_moment * c.flap_scale;
+    const double resid = w.ddb + c.lambda_beta2 * w.b - rhs;
+    res[0] += resid;
+    res[1] += 2.0 * resid * w.cp;
+    res[2] += 2.0 * resid * w.sp;
+    // d resid / d beta_i at this azimuth: d up/d β = (ur, cp ur - r sp, sp ur + r cp).
+    const std::array<double, 3> dr_db{
+        c.lambda_beta2 - c.flap_scale * w.dfm_dup * w.ur,
+        -w.cp + c.lambda_beta2 * w.cp -
+            c.flap_scale * (w.cp * w.ur * w.dfm_dup - w.sp * w.dfm_dup_r),
+        -w.sp + c.lambda_beta2 * w.sp -
+            c.flap_scale * (w.sp * w.ur * w.dfm_dup + w.cp * w.dfm_dup_r)};
+    for (int i = 0; i < 3; ++i) {
+      dres[0][i] += dr_db[i];
+      dres[1][i] += 2.0 * dr_db[i] * w.cp;
+      dres[2][i] += 2.0 * dr_db[i] * w.sp;
+    }
+    f[0] += w.f_up * w.sb * w.cp - w.f_back * w.sp;
+    f[1] += -w.f_up * w.sb * w.sp - w.f_back * w.cp;
+    f[2] += -w.f_up * w.cb;
+    thrust += w.f_up * w.cb;
+    const double spring = rotor.hub_stiffness_N_m_per_rad * w.b;
+    m[0] += -spring * w.sp;
+    m[1] += -spring * w.cp;
+  }
+  const double wb = nb / npsi;  // Nb blades, azimuth average
   for (int i = 0; i < 3; ++i) {
     out.flap_residual[i] = res[i] / npsi;
-    out.force_N[i] = f[i] * w;
+    out.force_N[i] = f[i] * wb;
+    for (int h = 0; h < 3; ++h) out.dflap_dbeta[h][i] = dres[h][i] / npsi;
   }
-  out.moment_N_m = {m[0] * w, m[1] * w, torque * w};
-  out.torque_N_m = torque * w;
-  out.induced_torque_N_m = induced_torque * w;
-  out.thrust_N = thrust * w;
+  out.moment_N_m = {m[0] * wb, m[1] * wb, torque * wb};
+  out.torque_N_m = torque * wb;
+  out.induced_torque_N_m = induced_torque * wb;
+  out.thrust_N = thrust * wb;
+  const double ws = wb * c.area_ct_scale;
   for (std::size_t k = 0; k < ne; ++k) {
-    out.annulus_dct_dr[k] *= w * c.area_ct_scale;
+    out.annulus_dct_dr[k] *= ws;
+    out.dannulus_dlambda[k] *= ws;
+    for (int i = 0; i < 3; ++i) {
+      out.dannulus_dbeta[k][i] *= ws;
+      out.dflap_dlambda[k][i] /= npsi;
+    }
   }
-  return out;
 }
 
 /// Solves a sqrt(mu² + (a - mu_z)²) = g for a (a scalar Newton from `a0`).
@@ -212,7 +343,7 @@ bool Solve3(const std::array<std::array<double, 3>, 3>& a, const std::array<doub
   const double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
                      a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
                      a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
-  if (std::abs(det) < 1e-300) return false;
+  if (!(std::abs(det) > 1e-300)) return false;
   for (int col = 0; col < 3; ++col) {
     auto m = a;
     for (int r = 0; r < 3; ++r) m[r][col] = b[r];
@@ -224,10 +355,32 @@ bool Solve3(const std::array<std::array<double, 3>, 3>& a, const std::array<doub
   return true;
 }
 
+bool SameInput(const MainRotorInput& a, const MainRotorInput& b) {
+  return a.hub_velocity_m_per_s == b.hub_velocity_m_per_s &&
+         a.hub_rates_rad_per_s == b.hub_rates_rad_per_s && a.theta0_rad == b.theta0_rad &&
+         a.theta1s_rad == b.theta1s_rad && a.theta1c_rad == b.theta1c_rad &&
+         a.density_kg_per_m3 == b.density_kg_per_m3 &&
+         a.speed_of_sound_m_per_s == b.speed_of_sound_m_per_s &&
+         a.hub_height_above_ground_m == b.hub_height_above_ground_m;
+}
+
+/// Diagonal d/dλi of an annulus balance h(λi) - g(λi), h' > 0: exact unless the blade-element
+/// slope g' has the unusual sign (a stalled root element) and brings it below h'/4, where it is
+/// held so the step stays bounded and monotone.
+double GuardedDiagonal(double dh, double dg) { return std::max(dh - dg, 0.25 * dh); }
+
+/// Momentum side of the annulus equation, h(a) = a sqrt(mu² + (a - mu_z)²), and dh/da.
+void Momentum(double a, double mu, double mu_z, double* h, double* dh) {
+  const double lam = a - mu_z;
+  const double s = std::sqrt(mu * mu + lam * lam);
+  *h = a * s;
+  *dh = s + a * lam / std::max(s, 1e-12);
+}
+
 }  // namespace
 
 MainRotorOutput EvaluateMainRotor(const MainRotorModel& rotor, const MainRotorInput& in,
-                                  const RotorOptions& options) {
+                                  const RotorOptions& options, RotorInnerState* state) {
   Context c;
   c.rotor = &rotor;
   c.in = &in;
@@ -245,6 +398,9 @@ MainRotorOutput EvaluateMainRotor(const MainRotorModel& rotor, const MainRotorIn
   c.flap_scale = 1.0 / (rotor.flap_inertia_kg_m2 * c.omega * c.omega);
   c.area_ct_scale =
       1.0 / (in.density_kg_per_m3 * kPi * c.radius * c.radius * c.tip_speed * c.tip_speed);
+  c.q_scale = 0.5 * in.density_kg_per_m3 * c.tip_speed * c.tip_speed * rotor.chord_m;
+  c.mach_scale = c.tip_speed / in.speed_of_sound_m_per_s;
+  c.critical_mach = rotor.drag_divergence_mach - std::cbrt(0.1 / 80.0);
   const int npsi = std::max(options.azimuth_stations, 8);
   c.cos_psi.resize(npsi);
   c.sin_psi.resize(npsi);
@@ -253,25 +409,44 @@ MainRotorOutput EvaluateMainRotor(const MainRotorModel& rotor, const MainRotorIn
     c.cos_psi[j] = std::cos(psi);
     c.sin_psi[j] = std::sin(psi);
   }
-  const int nr = std::max(options.radial_stations, 4);
   const double mu = std::hypot(c.mu_x, c.mu_y);
   const bool uniform = options.inflow == InflowModel::kUniform;
 
-  // Stateless start: hover-like inflow, no flap.
+  // Start: the caller's inner state (a neighbouring evaluation of the same trim solve), else the
+  // stateless hover-like start (no flap, momentum inflow at CT = 0.005).
   double ct = 0.005;
   std::array<double, 3> beta{0.0, 0.0, 0.0};
-  double lambda_u = SolveMomentum(0.5 * ct, mu, c.mu_z, 0.05);
   double tip_loss_radius = 1.0;
-  BuildElements(nr, tip_loss_radius, &c.elements);
-  std::vector<double> lambda_i(c.elements.size(), lambda_u);
+  std::vector<double> lambda_i;
+  const bool warm = state != nullptr && state->valid;
+  if (warm && state->has_output && SameInput(state->input, in)) return state->output;
+  const double tolerance = state != nullptr ? state->tolerance : kInnerTolerance;
+  if (warm) {
+    ct = state->ct;
+    beta = state->beta;
+    tip_loss_radius = state->tip_loss_radius;
+  }
+  c.SetGrid(tip_loss_radius);
+  if (warm && state->lambda_i.size() == c.elements.size()) {
+    lambda_i = state->lambda_i;
+  } else {
+    lambda_i.assign(c.elements.size(), SolveMomentum(0.5 * ct, mu, c.mu_z, 0.05));
+  }
   double kx = 0.0, ky = 0.0, kg = 1.0, chi = 0.0;
-  std::array<std::array<double, 3>, 3> jac{};
   PassResult pass;
   MainRotorOutput out;
-  constexpr double kRelax = 0.6;
   const double height = in.hub_height_above_ground_m;
+  // Inner iteration: Newton on the flap harmonics and the annulus inflows together, with the
+  // Jacobian of the pass (an arrow matrix: dense 3x3 flap block, flap/inflow borders, diagonal
+  // inflow block — each annulus's momentum balance involves only its own inflow), solved by the
+  // Schur complement on the flap block. The skew and ground-effect factors, the CT of the profile
+  // drag and the tip-loss radius are lagged by one pass (fixed-point on those).
+  const std::size_t max_unknowns = c.elements.size() + 1;
+  std::vector<double> d_inv(max_unknowns), ra(max_unknowns), h_mom(max_unknowns),
+      dh_mom(max_unknowns), step_lambda(max_unknowns);
+  std::vector<std::array<double, 3>> cb_border(max_unknowns), bb_border(max_unknowns);
   int it = 0;
-  for (; it < 300; ++it) {
+  for (; it < kRotorInnerIterationCap; ++it) {
     // Inflow-dependent factors from the current state.
     double lam_mean = 0.0, dsum = 0.0;
     for (std::size_t k = 0; k < c.elements.size(); ++k) {
@@ -298,51 +473,128 @@ MainRotorOutput EvaluateMainRotor(const MainRotorModel& rotor, const MainRotorIn
       kg = 1.0 - ratio * ratio / (1.0 + vr * vr);
       kg = std::max(kg, 0.5);
     }
-    pass = Pass(c, beta, lambda_i, kx, ky, kg, ct);
-    if (it == 0) {
-      // Flap Jacobian by finite differences at fixed inflow (chord Newton after that).
-      for (int i = 0; i < 3; ++i) {
-        auto bp = beta;
-        bp[i] += 1e-5;
-        const auto pp = Pass(c, bp, lambda_i, kx, ky, kg, ct);
-        for (int r = 0; r < 3; ++r)
-          jac[r][i] = (pp.flap_residual[r] - pass.flap_residual[r]) / 1e-5;
+    Pass(c, beta, lambda_i, kx, ky, kg, ct, &pass);
+
+    // Inflow unknowns: one per annulus, or the single uniform λi.
+    const std::size_t ne = c.elements.size();
+    const std::size_t nl = uniform ? 1 : ne;
+    // Schur complement of the inflow block: flap block minus border x diagonal^-1 x border.
+    std::array<std::array<double, 3>, 3> schur = pass.dflap_dbeta;
+    std::array<double, 3> rhs{-pass.flap_residual[0], -pass.flap_residual[1],
+                              -pass.flap_residual[2]};
+    if (uniform) {
+      double h = 0.0, dh = 0.0;
+      Momentum(lambda_i[0], mu, c.mu_z, &h, &dh);
+      double g = 0.0, dg = 0.0;
+      std::array<double, 3> cbk{}, bbk{};
+      for (std::size_t k = 0; k < ne; ++k) {
+        const double w = 0.5 * c.elements[k].dr;
+        g += w * pass.annulus_dct_dr[k];
+        dg += w * pass.dannulus_dlambda[k];
+        for (int i = 0; i < 3; ++i) {
+          cbk[i] -= w * pass.dannulus_dbeta[k][i];
+          bbk[i] += pass.dflap_dlambda[k][i];
+        }
+      }
+      ra[0] = h - g;
+      h_mom[0] = h;
+      dh_mom[0] = dh;
+      d_inv[0] = 1.0 / GuardedDiagonal(dh, dg);
+      cb_border[0] = cbk;
+      bb_border[0] = bbk;
+    } else {
+      for (std::size_t k = 0; k < ne; ++k) {
+        double h = 0.0, dh = 0.0;
+        Momentum(lambda_i[k], mu, c.mu_z, &h, &dh);
+        const double s = 1.0 / (4.0 * c.elements[k].r);
+        ra[k] = h - pass.annulus_dct_dr[k] * s;
+        h_mom[k] = h;
+        dh_mom[k] = dh;
+        d_inv[k] = 1.0 / GuardedDiagonal(dh, pass.dannulus_dlambda[k] * s);
+        for (int i = 0; i < 3; ++i) {
+          cb_border[k][i] = -pass.dannulus_dbeta[k][i] * s;
+          bb_border[k][i] = pass.dflap_dlambda[k][i];
+        }
+      }
+    }
+    for (std::size_t k = 0; k < nl; ++k) {
+      for (int h = 0; h < 3; ++h) {
+        const double bd = bb_border[k][h] * d_inv[k];
+        rhs[h] += bd * ra[k];
+        for (int i = 0; i < 3; ++i) schur[h][i] -= bd * cb_border[k][i];
       }
     }
     std::array<double, 3> dbeta{};
-    if (!Solve3(jac, pass.flap_residual, &dbeta)) break;
+    if (!Solve3(schur, rhs, &dbeta)) break;
     double change = 0.0;
     for (int i = 0; i < 3; ++i) {
-      beta[i] -= dbeta[i];
+      dbeta[i] = std::clamp(dbeta[i], -0.1, 0.1);
+      beta[i] += dbeta[i];
       change = std::max(change, std::abs(dbeta[i]));
     }
-    // Inflow update from momentum on the current thrust.
-    const double ct_new = pass.thrust_N * c.area_ct_scale;
+    for (std::size_t k = 0; k < nl; ++k) {
+      // With the flap step known, the annulus balance h(a) = g0 + g' (a - a0) + dg/dβ · dβ
+      // (blade element linearised, momentum exact) is solved by a scalar Newton: robust where
+      // h ≈ a |a| (hover, an annulus carrying almost no thrust), where the linear step crawls.
+      const double a0 = lambda_i[uniform ? 0 : k];
+      double g_lin = h_mom[k] - ra[k];  // g0
+      for (int i = 0; i < 3; ++i) g_lin -= cb_border[k][i] * dbeta[i];
+      const double g_slope = dh_mom[k] - 1.0 / d_inv[k];  // g' (guarded as the diagonal)
+      double a = a0;
+      for (int n = 0; n < 30; ++n) {
+        double h = 0.0, dh = 0.0;
+        Momentum(a, mu, c.mu_z, &h, &dh);
+        const double fa = h - g_lin - g_slope * (a - a0);
+        const double dfa = dh - g_slope;
+        if (!(dfa > 0.0)) break;
+        const double st = std::clamp(fa / dfa, -0.05, 0.05);
+        a -= st;
+        if (std::abs(st) < 1e-16) break;
+      }
+      const double dl = std::clamp(a - a0, -0.05, 0.05);
+      change = std::max(change, std::abs(dl));
+      if (uniform) {
+        const double v = lambda_i[0] + dl;
+        std::fill(lambda_i.begin(), lambda_i.end(), v);
+      } else {
+        lambda_i[k] += dl;
+      }
+      step_lambda[k] = dl;
+    }
+    // CT after this step, from the pass's derivatives (the pass's own thrust is one step
+    // behind: used as it is, the CT of the profile drag and the tip-loss radius would lag the
+    // flap and inflow by a pass and the iteration would only converge linearly, ratio ~0.3).
+    double ct_new = pass.thrust_N * c.area_ct_scale;
+    for (std::size_t k = 0; k < ne; ++k) {
+      double d = pass.dannulus_dlambda[k] * step_lambda[uniform ? 0 : k];
+      for (int i = 0; i < 3; ++i) d += pass.dannulus_dbeta[k][i] * dbeta[i];
+      ct_new += d * c.elements[k].dr;
+    }
     change = std::max(change, std::abs(ct_new - ct));
     ct = ct_new;
-    if (uniform) {
-      const double target = SolveMomentum(0.5 * ct, mu, c.mu_z, lambda_i[0]);
-      const double nl = lambda_i[0] + kRelax * (target - lambda_i[0]);
-      change = std::max(change, std::abs(nl - lambda_i[0]));
-      std::fill(lambda_i.begin(), lambda_i.end(), nl);
-    } else {
-      for (std::size_t k = 0; k < c.elements.size(); ++k) {
-        const double g = pass.annulus_dct_dr[k] / (4.0 * c.elements[k].r);
-        const double target = SolveMomentum(g, mu, c.mu_z, lambda_i[k]);
-        const double nl = lambda_i[k] + kRelax * (target - lambda_i[k]);
-        change = std::max(change, std::abs(nl - lambda_i[k]));
-        lambda_i[k] = nl;
-      }
-    }
     if (options.tip_loss) {
-      const double b_new = 1.0 - std::sqrt(2.0 * std::abs(ct)) / rotor.blade_count;
-      if (std::abs(b_new - tip_loss_radius) > 0.0) {
+      // Tip-loss radius from that CT; the step is divided by 1 - dB/dB_old with dCT/dB ≈ the
+      // dCT/dr jump at B (lifting minus non-lifting side of the cut cell).
+      const double target = 1.0 - std::sqrt(2.0 * std::abs(ct)) / rotor.blade_count;
+      double slope = 0.0;
+      if (ct > 0.0) {
+        std::size_t kl = 0;
+        while (kl + 1 < ne && c.elements[kl + 1].lift) ++kl;
+        const double jump =
+            pass.annulus_dct_dr[kl] - (kl + 1 < ne ? pass.annulus_dct_dr[kl + 1] : 0.0);
+        slope = -jump / (rotor.blade_count * std::sqrt(2.0 * ct));
+      }
+      double b_new = target;
+      if (std::abs(slope) < 0.5) {
+        b_new = tip_loss_radius + (target - tip_loss_radius) / (1.0 - slope);
+      }
+      if (b_new != tip_loss_radius) {
         change = std::max(change, std::abs(b_new - tip_loss_radius));
         tip_loss_radius = b_new;
         // Elements change: re-grid and carry the inflow over (same cell count ± 1).
-        std::vector<Element> old = c.elements;
-        std::vector<double> old_l = lambda_i;
-        BuildElements(nr, tip_loss_radius, &c.elements);
+        const std::vector<Element> old = c.elements;
+        const std::vector<double> old_l = lambda_i;
+        c.SetGrid(tip_loss_radius);
         lambda_i.assign(c.elements.size(), 0.0);
         for (std::size_t k = 0; k < c.elements.size(); ++k) {
           std::size_t best = 0;
@@ -354,10 +606,11 @@ MainRotorOutput EvaluateMainRotor(const MainRotorModel& rotor, const MainRotorIn
         }
       }
     }
-    if (change < 1e-13) break;
+    if (change < tolerance) break;
   }
+  // The loads are those of the last pass: its state differs from the final one by less than
+  // the tolerance.
   out.inner_iterations = it;
-  pass = Pass(c, beta, lambda_i, kx, ky, kg, ct);
   out.force_N = pass.force_N;
   out.moment_N_m = pass.moment_N_m;
   out.power_W = pass.torque_N_m * c.omega;
@@ -376,6 +629,16 @@ MainRotorOutput EvaluateMainRotor(const MainRotorModel& rotor, const MainRotorIn
   out.flap_rad = beta;
   const double lam_ideal = SolveMomentum(0.5 * out.thrust_coefficient, mu, c.mu_z, 0.05);
   out.ideal_induced_power_W = out.thrust_N * lam_ideal * c.tip_speed;
+  if (state != nullptr) {
+    state->valid = true;
+    state->has_output = true;
+    state->input = in;
+    state->output = out;
+    state->beta = beta;
+    state->ct = ct;
+    state->tip_loss_radius = tip_loss_radius;
+    state->lambda_i = lambda_i;
+  }
   return out;
 }
 

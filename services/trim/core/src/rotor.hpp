@@ -1,6 +1,7 @@
 #pragma once
 // Internal: main- and tail-rotor models of hector_trim_core (see rotor.cpp for the sources).
 #include <array>
+#include <vector>
 
 #include "hector/trim/aircraft_model.hpp"
 #include "hector/trim/trim.hpp"
@@ -36,8 +37,30 @@ struct MainRotorOutput {
   int inner_iterations = 0;
 };
 
+/// The inner (flap + inflow) solution of one main-rotor evaluation. Passed back in, it is the
+/// starting point of the next evaluation's inner iteration — only within one trim solve (the
+/// Newton's finite-difference columns and trial steps start from their base point), so a request
+/// still determines its result bit for bit. The converged loads do not depend on it beyond the
+/// inner tolerance (1e-13).
+/// Convergence of the inner iteration (largest change of β, λi, CT or the tip-loss radius).
+constexpr double kInnerTolerance = 1e-12;
+
+struct RotorInnerState {
+  bool valid = false;
+  std::array<double, 3> beta{};
+  double ct = 0.0;
+  double tip_loss_radius = 1.0;
+  std::vector<double> lambda_i;  // per radial element
+  double tolerance = kInnerTolerance;
+  // The last evaluation: an identical input (a column of the trim Jacobian that does not touch
+  // the main rotor, e.g. the tail-rotor collective) returns it without a pass.
+  bool has_output = false;
+  MainRotorInput input;
+  MainRotorOutput output;
+};
+
 MainRotorOutput EvaluateMainRotor(const MainRotorModel& rotor, const MainRotorInput& in,
-                                  const RotorOptions& options);
+                                  const RotorOptions& options, RotorInnerState* state = nullptr);
 
 struct TailRotorOutput {
   double thrust_N = 0.0;  // along the thrust side

@@ -8,6 +8,8 @@
 // atan(w/u); fin β_fn = α_0fn + atan(v/u)), their lift normal to the local flow; main-rotor wash
 // on the empennage neglected. Hover download: a downward force `download_fraction` × T on the
 // fuselage, fading linearly to zero as the wake skew angle reaches `download_clear_skew_rad`.
+// Intake momentum drag (methodology §2.1, only with the engine's ram credit): n ṁ V along the
+// free stream at the CG, ṁ the intake mass flow per engine from the aircraft document.
 // Trim equations (body axes at the CG, Padfield §4.2): Σ F + m g = m ω × V and
 // Σ M = ω × (I ω), with ω = turn rate × (earth vertical in body axes) and V the body velocity
 // at zero sideslip whose flight-path angle is the requested one.
@@ -82,8 +84,10 @@ std::string Summary::BriefReport() const {
   return s.str();
 }
 
-Evaluation Evaluate(const AircraftModel& ac, const FlightCondition& fc, const Controls& x,
-                    const RotorOptions& ropt) {
+namespace {
+
+Evaluation EvaluateImpl(const AircraftModel& ac, const FlightCondition& fc, const Controls& x,
+                        const RotorOptions& ropt, detail::RotorInnerState* inner) {
   Evaluation ev;
   const double m = fc.gross_mass_kg;
   const double g = isa::kGravity_m_per_s2;
@@ -117,7 +121,7 @@ Evaluation Evaluate(const AircraftModel& ac, const FlightCondition& fc, const Co
   in.density_kg_per_m3 = rho;
   in.speed_of_sound_m_per_s = fc.speed_of_sound_m_per_s;
   in.hub_height_above_ground_m = fc.height_agl_m + mr.hub_height_above_skids_m;
-  const auto ro = detail::EvaluateMainRotor(mr, in, ropt);
+  const auto ro = detail::EvaluateMainRotor(mr, in, ropt, inner);
   const Vec3 fs{ro.force_N[0], dir * ro.force_N[1], ro.force_N[2]};
   const Vec3 ms{dir * ro.moment_N_m[0], ro.moment_N_m[1], dir * ro.moment_N_m[2]};
   auto to_body = [&](const Vec3& s) {
@@ -200,10 +204,20 @@ Evaluation Evaluate(const AircraftModel& ac, const FlightCondition& fc, const Co
     }
   }
 
+  // ---- Intake momentum drag (with the engine's ram credit): the captured air, ṁ per engine,
+  // is brought from the free-stream velocity to rest relative to the aircraft: -n ṁ V along
+  // the free stream, at the CG (the intake lies close above it; its moment is neglected).
+  ev.intake_momentum.point_m = {0.0, 0.0, 0.0};
+  if (ac.power.intake_momentum_drag) {
+    const double mdot =
+        std::max(ac.power.engine_count, 0) * ac.power.intake_mass_flow_per_engine_kg_per_s;
+    ev.intake_momentum.force_N = Scale(vel, -mdot);
+  }
+
   // ---- Equations of steady motion.
   Vec3 force = ev.gravity_N, moment{0.0, 0.0, 0.0};
-  for (const Load* l :
-       {&ev.main_rotor, &ev.tail_rotor, &ev.fuselage, &ev.stabiliser, &ev.fin, &ev.download}) {
+  for (const Load* l : {&ev.main_rotor, &ev.tail_rotor, &ev.fuselage, &ev.stabiliser, &ev.fin,
+                        &ev.download, &ev.intake_momentum}) {
     force = Add(force, l->force_N);
     moment = Add(moment, Add(l->moment_N_m, Cross(l->point_m, l->force_N)));
   }
@@ -217,6 +231,38 @@ Evaluation Evaluate(const AircraftModel& ac, const FlightCondition& fc, const Co
     ev.residual[3 + i] = (moment[i] - gyro[i]) / mscale;
   }
   return ev;
+}
+
+constexpr double kColumnInnerTolerance = 1e-9;
+
+/// Forward-difference Jacobian at `x` whose residual `r0` and inner rotor state `base` are known:
+/// each column's rotor iteration starts from `base` (6 evaluations instead of 7, and few inner
+/// passes each).
+Eigen::Matrix<double, 6, 6> ForwardJacobian(const AircraftModel& ac, const FlightCondition& fc,
+                                            const std::array<double, 6>& x,
+                                            const std::array<double, 6>& r0,
+                                            const detail::RotorInnerState& base,
+                                            const RotorOptions& ropt, double h) {
+  Eigen::Matrix<double, 6, 6> j;
+  detail::RotorInnerState work;
+  for (int c = 0; c < 6; ++c) {
+    auto xp = x;
+    xp[c] += h;
+    work = base;
+    // A column needs the inner solution to ~1e-4 of the step only (the iterate itself keeps
+    // kInnerTolerance: the final residual and the Broyden differences come from it).
+    work.tolerance = kColumnInnerTolerance;
+    const auto rp = EvaluateImpl(ac, fc, Controls::FromArray(xp), ropt, &work).residual;
+    for (int r = 0; r < 6; ++r) j(r, c) = (rp[r] - r0[r]) / h;
+  }
+  return j;
+}
+
+}  // namespace
+
+Evaluation Evaluate(const AircraftModel& ac, const FlightCondition& fc, const Controls& x,
+                    const RotorOptions& ropt) {
+  return EvaluateImpl(ac, fc, x, ropt, nullptr);
 }
 
 PowerBudget ComputePowerBudget(const AircraftModel& ac, double main_rotor_W, double tail_rotor_W) {
@@ -325,11 +371,17 @@ TrimResult Trim(const AircraftModel& ac, const FlightCondition& fc, const Option
     for (double v : r) n = std::max(n, std::abs(v));
     return n;
   };
-  Evaluation ev = Evaluate(ac, fc, Controls::FromArray(x), opt.rotor);
+  // The rotor's inner state travels with the iterate (the request alone fixes the sequence).
+  detail::RotorInnerState inner;
+  Evaluation ev = EvaluateImpl(ac, fc, Controls::FromArray(x), opt.rotor, &inner);
   double rn = norm(ev.residual);
   int it = 0;
   Summary::Status status = Summary::Status::kNoConvergence;
   std::string message;
+  Eigen::Matrix<double, 6, 6> jm;
+  bool have_jacobian = false;  // false: (re)compute by differences at the current iterate
+  bool broyden_jacobian = false;
+  Eigen::Matrix<double, 6, 1> last_dx, last_dr;
   for (;; ++it) {
     if (!std::isfinite(rn)) {
       status = Summary::Status::kFailure;
@@ -348,16 +400,30 @@ TrimResult Trim(const AircraftModel& ac, const FlightCondition& fc, const Option
       message = "wall-time cap reached";
       break;
     }
-    const auto jac = Jacobian(ac, fc, Controls::FromArray(x), opt.rotor, opt.fd_step_rad,
-                              opt.central_differences);
-    Eigen::Matrix<double, 6, 6> jm;
     Eigen::Matrix<double, 6, 1> rv;
-    for (int r = 0; r < 6; ++r) {
-      rv(r) = ev.residual[r];
-      for (int c = 0; c < 6; ++c) jm(r, c) = jac[r][c];
+    for (int r = 0; r < 6; ++r) rv(r) = ev.residual[r];
+    if (!have_jacobian) {
+      if (opt.central_differences) {
+        const auto jac = Jacobian(ac, fc, Controls::FromArray(x), opt.rotor, opt.fd_step_rad, true);
+        for (int r = 0; r < 6; ++r)
+          for (int c = 0; c < 6; ++c) jm(r, c) = jac[r][c];
+      } else {
+        jm = ForwardJacobian(ac, fc, x, ev.residual, inner, opt.rotor, opt.fd_step_rad);
+      }
+      have_jacobian = true;
+      broyden_jacobian = false;
+    } else {
+      // Broyden's ("good") rank-1 update with the last step and residual change.
+      const double dd = last_dx.squaredNorm();
+      if (dd > 0.0) jm += ((last_dr - jm * last_dx) * last_dx.transpose()) / dd;
+      broyden_jacobian = true;
     }
     Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(jm);
     if (!lu.isInvertible()) {
+      if (broyden_jacobian) {
+        have_jacobian = false;
+        continue;
+      }
       status = Summary::Status::kFailure;
       message = "singular Jacobian";
       break;
@@ -366,20 +432,39 @@ TrimResult Trim(const AircraftModel& ac, const FlightCondition& fc, const Option
     // Step limit: 5 deg on any unknown.
     const double big = dx.cwiseAbs().maxCoeff();
     if (big > 5.0 * d) dx *= 5.0 * d / big;
-    // Backtracking on the max residual (damping), projected onto the bounds.
+    // Backtracking on the max residual (damping), projected onto the bounds. A Broyden step that
+    // does not reduce the residual at full length is not damped: the Jacobian is refreshed by
+    // differences instead.
     double step = 1.0;
     std::array<double, 6> xn{};
     Evaluation en;
+    detail::RotorInnerState trial;
     double rnn = 0.0;
+    bool accepted = false;
     for (int k = 0; k < 8; ++k) {
       for (int i = 0; i < 6; ++i) xn[i] = std::clamp(x[i] + step * dx(i), lo[i], hi[i]);
-      en = Evaluate(ac, fc, Controls::FromArray(xn), opt.rotor);
+      trial = inner;
+      en = EvaluateImpl(ac, fc, Controls::FromArray(xn), opt.rotor, &trial);
       rnn = norm(en.residual);
-      if (std::isfinite(rnn) && rnn < (1.0 - 1e-4 * step) * rn) break;
+      if (std::isfinite(rnn) && rnn < (1.0 - 1e-4 * step) * rn) {
+        accepted = true;
+        break;
+      }
+      if (broyden_jacobian) break;
       step *= 0.5;
     }
+    if (!accepted && broyden_jacobian) {
+      have_jacobian = false;  // retry this iterate with a fresh difference Jacobian
+      continue;
+    }
+    for (int i = 0; i < 6; ++i) {
+      last_dx(i) = xn[i] - x[i];
+      last_dr(i) = en.residual[i] - ev.residual[i];
+    }
+    have_jacobian = opt.broyden_updates;
     x = xn;
     ev = en;
+    inner = trial;
     rn = rnn;
   }
   res.controls = Controls::FromArray(x);

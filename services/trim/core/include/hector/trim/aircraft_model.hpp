@@ -84,6 +84,11 @@ struct PowerBudgetModel {
   double tail_drive_loss_fraction = 0.0;
   double accessory_power_W = 0.0;
   double power_available_per_engine_W = 0.0;
+  // Intake momentum drag (methodology §2.1): when the engine model credits ram pressure
+  // recovery at speed, the trim adds the momentum of the captured air, engine_count × ṁ × V,
+  // as a drag along the free stream at the CG — both or neither. Off by default.
+  bool intake_momentum_drag = false;
+  double intake_mass_flow_per_engine_kg_per_s = 0.0;
 };
 
 struct AircraftModel {

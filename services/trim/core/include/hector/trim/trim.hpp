@@ -2,8 +2,9 @@
 // Six-degree-of-freedom trim of a single-main-rotor helicopter (methodology §2.1): unknowns
 // θ0, θ1s, θ1c, θ0T, Θ, Φ; equations the three forces and three moments about the CG in body
 // axes, for straight flight at any flight-path angle and steady coordinated (zero-sideslip)
-// turns. Conventions: see aircraft_model.hpp. Newton–Raphson with a finite-difference Jacobian,
-// backtracking damping and bounds; stateless (a warm start comes only from the request).
+// turns. Conventions: see aircraft_model.hpp. Newton–Raphson with a finite-difference Jacobian
+// (then Broyden rank-1 updates within the solve), backtracking damping and bounds; stateless (a
+// warm start comes only from the request).
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -41,6 +42,10 @@ struct FlightCondition {
   double height_agl_m = 1.0e4;  // skid height above ground (ground effect)
 };
 
+/// Cap on the flap/inflow passes of one main-rotor evaluation (Evaluation::rotor_inner_iterations
+/// reaching it means the inner iteration did not converge).
+constexpr int kRotorInnerIterationCap = 200;
+
 /// The six trim unknowns (rad).
 struct Controls {
   double theta0_rad = 0.0;
@@ -74,6 +79,7 @@ struct Evaluation {
   Load stabiliser;  // at its aerodynamic centre
   Load fin;         // at its aerodynamic centre
   Load download;    // at the hub position projected (vertical force on the fuselage)
+  Load intake_momentum;  // at the CG; zero unless PowerBudgetModel::intake_momentum_drag
   std::array<double, 3> gravity_N{};
   std::array<double, 3> body_rates_rad_per_s{};
   std::array<double, 3> body_velocity_m_per_s{};
@@ -99,6 +105,10 @@ struct Options {
   double tolerance = 1.0e-9;  // on the max scaled residual
   double fd_step_rad = 1.0e-6;
   bool central_differences = false;
+  // After the first difference Jacobian, Broyden rank-1 updates within the solve (refreshed by
+  // differences when a Broyden step fails to reduce the residual); false: a difference Jacobian
+  // at every iteration.
+  bool broyden_updates = true;
   bool IsValid(std::string* why = nullptr) const;
 };
 
