@@ -19,6 +19,8 @@ packages=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   # test support: procps (pgrep/ps in tests), python3 for the JSON checks in shell tests
   procps python3
+  # mission time-history plots (hector run --plots): SVG/PNG through gnuplot
+  gnuplot-nox
 )
 
 missing=()

@@ -26,7 +26,11 @@ add_custom_target(update-interface-lock
 set(HECTOR_PROTO_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/hector/proto/document.proto
   ${CMAKE_CURRENT_SOURCE_DIR}/hector/proto/mission.proto
-  ${CMAKE_CURRENT_SOURCE_DIR}/hector/proto/aircraft.proto)
+  ${CMAKE_CURRENT_SOURCE_DIR}/hector/proto/aircraft.proto
+  ${CMAKE_CURRENT_SOURCE_DIR}/hector/proto/engine.proto
+  ${CMAKE_CURRENT_SOURCE_DIR}/hector/proto/combustor.proto
+  ${CMAKE_CURRENT_SOURCE_DIR}/hector/proto/bundle.proto
+  ${CMAKE_CURRENT_SOURCE_DIR}/hector/proto/result.proto)
 add_library(hector_proto STATIC)
 set(proto_out ${PROJECT_BINARY_DIR}/generated/proto)
 file(MAKE_DIRECTORY ${proto_out})

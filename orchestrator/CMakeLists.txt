@@ -1,4 +1,7 @@
 add_subdirectory(core)
+add_subdirectory(report)
 add_subdirectory(config)
+add_subdirectory(ports)
+add_subdirectory(job)
 add_subdirectory(node)
 add_subdirectory(cli)

@@ -1,7 +1,12 @@
 # hector: the command line (CLI11).
 add_executable(hector main.cpp validate_command.cpp node_command.cpp topic_command.cpp mission_command.cpp
-  equilibrium_command.cpp trim_command.cpp foca_command.cpp)
+  equilibrium_command.cpp emissions_command.cpp trim_command.cpp foca_command.cpp)
 target_link_libraries(hector PRIVATE hector_config hector_mission_config hector_mission_core
-  hector_emissions_core hector_trim_node hector_trim_config hector_dds)
+  hector_emissions_core hector_emissions_node hector_emissions_config hector_trim_node hector_trim_config hector_dds)
+# `hector engine` / `hector engine calibrate` (issue 6).
+target_sources(hector PRIVATE engine_command.cpp)
+target_link_libraries(hector PRIVATE hector_engine_node hector_engine_config)
+target_sources(hector PRIVATE run_command.cpp service_launcher.cpp)
+target_link_libraries(hector PRIVATE hector_mission_job hector_mission_report)
 hector_target_warnings(hector)
 install(TARGETS hector RUNTIME DESTINATION bin)

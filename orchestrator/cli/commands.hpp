@@ -16,9 +16,12 @@ inline constexpr int kExitTimeout = 3;     // nothing answered within --timeout
 void AddValidateCommand(CLI::App& app, std::function<int()>& run);
 void AddMissionCommand(CLI::App& app, std::function<int()>& run);
 void AddEquilibriumCommand(CLI::App& app, std::function<int()>& run);
+void AddEmissionsCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
 void AddFocaCommand(CLI::App& app, std::function<int()>& run);
 void AddTrimCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
+void AddEngineCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
 void AddNodeCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
+void AddRunCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
 void AddTopicCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
 
 }  // namespace hector::cli

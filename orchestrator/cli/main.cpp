@@ -18,10 +18,13 @@ int Main(int argc, char** argv) {
   cli::AddValidateCommand(app, run);
   cli::AddMissionCommand(app, run);
   cli::AddEquilibriumCommand(app, run);
+  cli::AddEmissionsCommand(app, flags, run);
   cli::AddTrimCommand(app, flags, run);
+  cli::AddEngineCommand(app, flags, run);
   cli::AddFocaCommand(app, run);
   cli::AddNodeCommand(app, flags, run);
   cli::AddTopicCommand(app, flags, run);
+  cli::AddRunCommand(app, flags, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

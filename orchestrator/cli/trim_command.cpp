@@ -34,6 +34,7 @@ struct TrimArgs {
   double gross_kg = 0.0;  // 0 = the aircraft's operating mass
   double climb_m_per_s = 0.0;
   double turn_deg_per_s = 0.0;
+  double height_agl_m = -1.0;  // < 0: out of ground effect
   std::string inflow = "skewed";
   bool json = false;
   bool in_process = false;
@@ -101,7 +102,7 @@ int Run(const TrimArgs& args, const dds::CommonFlags& flags) {
     p.gross_mass_kg(mass);
     p.climb_rate_m_per_s(args.climb_m_per_s);
     p.turn_rate_rad_per_s(args.turn_deg_per_s / kDegPerRad);
-    p.height_agl_m(-1.0);
+    p.height_agl_m(args.height_agl_m);
     request.points().push_back(p);
   }
   if (args.in_process) {
@@ -158,6 +159,8 @@ void AddTrimCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<
   cmd->add_option("--gross-kg", args->gross_kg, "gross mass, kg (default: operating mass)");
   cmd->add_option("--climb-m-per-s", args->climb_m_per_s, "rate of climb, m/s");
   cmd->add_option("--turn-deg-per-s", args->turn_deg_per_s, "turn rate, deg/s (right positive)");
+  cmd->add_option("--height-agl-m", args->height_agl_m,
+                  "rotor height above ground for ground effect, m (default: out of ground effect)");
   cmd->add_option("--inflow", args->inflow, "uniform | skewed | peters-he")
       ->check(CLI::IsMember({"uniform", "skewed", "peters-he"}))
       ->capture_default_str();

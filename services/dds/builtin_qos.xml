@@ -64,5 +64,33 @@
         </liveliness>
       </qos>
     </data_reader>
+    <!-- hector/v1/mission/progress: keyed on orchestrator_instance, TRANSIENT_LOCAL KEEP_LAST 1 -->
+    <data_writer profile_name="hector.progress.writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <qos>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time>
+        </reliability>
+      </qos>
+    </data_writer>
+    <!-- hector/v1/mission/segment: RELIABLE, VOLATILE, KEEP_LAST 1000 (monitors only, never the
+         result path) -->
+    <data_writer profile_name="hector.segment.writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos>
+      </topic>
+      <qos>
+        <durability><kind>VOLATILE</kind></durability>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time>
+        </reliability>
+      </qos>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
+    </data_writer>
   </profiles>
 </dds>

@@ -188,10 +188,12 @@ TEST(Services, RequestsAreAnsweredWithAStatus) {
   EXPECT_EQ(replies[1].header().server_instance(), engine_instance);
   EXPECT_EQ(replies.count(2), 0u) << "a request addressed to another replica was answered";
   ASSERT_EQ(replies.count(3), 1u);
-  EXPECT_EQ(replies[3].status().code(), v1::kUnavailable);
-  EXPECT_NE(replies[3].status().message().find("not implemented"), std::string::npos);
+  // The engine model has landed (issue 6): a request naming no engine model is a bad request,
+  // answered per reply and per point with a reason.
+  EXPECT_EQ(replies[3].status().code(), v1::kBadRequest);
+  EXPECT_FALSE(replies[3].status().message().empty());
   ASSERT_EQ(replies[3].points().size(), 1u);
-  EXPECT_EQ(replies[3].points()[0].status().code(), v1::kUnavailable);
+  EXPECT_EQ(replies[3].points()[0].status().code(), v1::kBadRequest);
   client.subscriber()->delete_datareader(reader);
   client.publisher()->delete_datawriter(writer);
 }

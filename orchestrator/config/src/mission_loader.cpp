@@ -75,11 +75,22 @@ TaskData ToTask(const doc::TaskElement& t, const MissionDefaults& d) {
   return LandingTask{};  // unreachable for a validated document
 }
 
+LoadedMission Convert(const std::string& path, config::LoadedDocument doc);
+
 }  // namespace
 
 LoadedMission LoadMission(const std::string& path) {
+  return Convert(path, config::LoadDocument(path));
+}
+
+LoadedMission ParseMission(const std::string& path, const std::string& text) {
+  return Convert(path, config::ParseDocument(path, text));
+}
+
+namespace {
+
+LoadedMission Convert(const std::string& path, config::LoadedDocument doc) {
   LoadedMission out;
-  auto doc = config::LoadDocument(path);
   out.diagnostics = std::move(doc.diagnostics);
   if (doc.ok() && doc.type_name != doc::Mission::descriptor()->full_name()) {
     out.diagnostics.push_back({config::Diagnostic::Severity::kError, {path, 1, 1}, "proto-message",
@@ -106,5 +117,7 @@ LoadedMission LoadMission(const std::string& path) {
   out.mission = std::move(r);
   return out;
 }
+
+}  // namespace
 
 }  // namespace hector::mission

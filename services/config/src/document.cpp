@@ -1,3 +1,4 @@
+#include <map>
 #include "hector/config/document.hpp"
 
 #include <google/protobuf/io/tokenizer.h>
@@ -110,7 +111,22 @@ LoadedDocument ParseDocument(const std::string& path, const std::string& text,
   return doc;
 }
 
+namespace {
+thread_local const std::map<std::string, std::string>* g_overlay = nullptr;
+}  // namespace
+
+ScopedDocumentOverlay::ScopedDocumentOverlay(std::map<std::string, std::string> texts)
+    : texts_(std::move(texts)), previous_(g_overlay) {
+  g_overlay = &texts_;
+}
+
+ScopedDocumentOverlay::~ScopedDocumentOverlay() { g_overlay = previous_; }
+
 LoadedDocument LoadDocument(const std::string& path, const std::optional<std::string>& type) {
+  if (g_overlay != nullptr) {
+    auto it = g_overlay->find(path);
+    if (it != g_overlay->end()) return ParseDocument(path, it->second, type);
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     LoadedDocument doc;

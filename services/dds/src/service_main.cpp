@@ -50,7 +50,12 @@ int RunService(int argc, char** argv, const ServiceSpec& spec) {
   AddCommonFlags(app, flags);
   app.add_option("--instance-name", instance_name,
                  "instance id (default <role>-<host>-<pid>-<start>)");
+  long long test_crash_after = -1;
   if (spec.add_flags) spec.add_flags(app);
+  if (app.get_option_no_throw("--test-crash-after") == nullptr) {  // a service may define its own
+    app.add_option("--test-crash-after", test_crash_after,
+                   "test only: SIGKILL this process when a request arrives after N points served");
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -68,6 +73,7 @@ int RunService(int argc, char** argv, const ServiceSpec& spec) {
     Participant participant(ToParticipantOptions(flags, spec.role, instance_id));
     WorkQueue queue;
     auto servers = spec.make_servers(participant, queue, instance_id);
+    for (auto& s : servers) s->SetTestCrashAfter(test_crash_after);
     {
       NodeStatusPublisher status(participant, [&] {
         NodeStatusPublisher::Load load;

@@ -18,4 +18,8 @@ struct LoadedMission {
 /// Loads, validates and converts a mission document. Never throws for a bad document.
 LoadedMission LoadMission(const std::string& path);
 
+/// The same on document text in memory (a submitted bundle). `path` names the document in
+/// diagnostics and is the base of the relative aircraft path.
+LoadedMission ParseMission(const std::string& path, const std::string& text);
+
 }  // namespace hector::mission

@@ -93,6 +93,17 @@ struct MissionDefaults {
   double turn_rate_deg_per_s = 5.0;
 };
 
+/// Reserve fuel policy (mission.proto ReservePolicy; default 0 kg as the paper, methodology §0).
+struct ReservePolicy {
+  enum class Kind { kFixed, kTime, kFraction };
+  Kind kind = Kind::kFixed;
+  double value = 0.0;  // kg | s (at the mission-mean fuel flow of all engines) | fraction of burn
+  /// Reserve for a mission fuel burn `fuel_burn_kg` over `time_s`.
+  double Reserve_kg(double fuel_burn_kg, double time_s) const;
+  /// "fixed 0 kg", "time 1200 s", "fraction 0.1".
+  std::string Describe() const;
+};
+
 struct Mission {
   std::string name;
   std::string aircraft_path;  // resolved path of the aircraft document
@@ -103,6 +114,7 @@ struct Mission {
   double time_step_s = 5.0;
   MissionDefaults defaults;
   double initial_payload_kg = 0.0;
+  ReservePolicy reserve;  // take-off fuel = mission fuel burn + reserve
   std::vector<TaskElement> tasks;
 };
 

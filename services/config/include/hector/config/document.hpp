@@ -1,6 +1,7 @@
 #pragma once
 #include <google/protobuf/message.h>
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -30,6 +31,21 @@ LoadedDocument LoadDocument(const std::string& path, const std::optional<std::st
 /// Same on text already in memory (`path` names it in diagnostics).
 LoadedDocument ParseDocument(const std::string& path, const std::string& text,
                              const std::optional<std::string>& type = {});
+
+/// While alive (on this thread), LoadDocument(path) takes the text of `path` from `texts`
+/// instead of the file system: a submitted bundle is validated (references included) without
+/// opening any path (architecture §1: a remote orchestrator never opens paths in a request).
+class ScopedDocumentOverlay {
+ public:
+  explicit ScopedDocumentOverlay(std::map<std::string, std::string> texts);
+  ~ScopedDocumentOverlay();
+  ScopedDocumentOverlay(const ScopedDocumentOverlay&) = delete;
+  ScopedDocumentOverlay& operator=(const ScopedDocumentOverlay&) = delete;
+
+ private:
+  std::map<std::string, std::string> texts_;
+  const std::map<std::string, std::string>* previous_;
+};
 
 /// The document types hector knows (full names).
 std::vector<std::string> KnownDocumentTypes();

@@ -12,6 +12,8 @@ inline constexpr const char* kRpcWriterProfile = "hector.rpc.writer";
 inline constexpr const char* kRpcReaderProfile = "hector.rpc.reader";
 inline constexpr const char* kStatusWriterProfile = "hector.status.writer";
 inline constexpr const char* kStatusReaderProfile = "hector.status.reader";
+inline constexpr const char* kProgressWriterProfile = "hector.progress.writer";
+inline constexpr const char* kSegmentWriterProfile = "hector.segment.writer";
 
 /// The embedded topic QoS (services/dds/builtin_qos.xml).
 std::string_view BuiltinQosXml();

@@ -1,4 +1,5 @@
 #pragma once
+#include <csignal>
 #include <spdlog/spdlog.h>
 
 #include <atomic>
@@ -38,6 +39,12 @@ class ServerBase {
  public:
   virtual ~ServerBase() = default;
   virtual const ServerCounters& counters() const = 0;
+  /// Test only (`--test-crash-after N`): SIGKILL the process when a request with points arrives
+  /// after N points were served, to test failover. Negative = off.
+  void SetTestCrashAfter(long long points) { test_crash_after_points_ = points; }
+
+ protected:
+  long long test_crash_after_points_ = -1;
 };
 
 /// Serves one request/reply topic pair: takes requests addressed to this instance (or to anyone),
@@ -122,6 +129,13 @@ class RequestServer final : public ServerBase {
 
   void Serve(const Request& request, std::chrono::steady_clock::time_point received_at,
              bool shutting_down) {
+    if constexpr (requires { request.points(); }) {
+      if (test_crash_after_points_ >= 0 && !request.points().empty() &&
+          static_cast<long long>(counters_.points.load()) >= test_crash_after_points_) {
+        spdlog::warn("--test-crash-after {}: killing this process", test_crash_after_points_);
+        raise(SIGKILL);
+      }
+    }
     Reply reply;
     reply.header(ToWire(ReplyHeader{FromWire(request.header()), instance_}));
     Status status;

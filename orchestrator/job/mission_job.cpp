@@ -1,0 +1,243 @@
+#include "mission_job.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "emissions_wire.hpp"
+#include "engine_wire.hpp"
+#include "hector/common/sha256.hpp"
+#include "hector/config/document.hpp"
+#include "hector/emissions/combustor_loader.hpp"
+#include "hector/engine/engine_loader.hpp"
+#include "hector/mission/mission_loader.hpp"
+#include "hector/proto/aircraft.pb.h"
+#include "hector/proto/mission.pb.h"
+#include "hector/dds/convert.hpp"
+#include "hector/trim/aircraft_loader.hpp"
+#include "trim_wire.hpp"
+
+namespace hector::job {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string Join(const config::Diagnostics& diagnostics) {
+  std::string out;
+  for (const auto& d : diagnostics) {
+    if (d.severity != config::Diagnostic::Severity::kError) continue;
+    out += (out.empty() ? "" : "\n") + d.ToString();
+  }
+  return out;
+}
+
+[[noreturn]] void Fail(const std::string& what, const config::Diagnostics& diagnostics) {
+  throw std::runtime_error(what + (diagnostics.empty() ? "" : ":\n" + Join(diagnostics)));
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot be read");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string Relative(const std::string& referring, const std::string& path) {
+  return (fs::path(referring).parent_path() / path).lexically_normal().string();
+}
+
+v1::ModelRef Ref(const std::string& kind, const std::string& name, const std::string& sha) {
+  v1::ModelRef r;
+  r.kind(kind);
+  r.name(name);
+  r.sha256(sha);
+  return r;
+}
+
+void CheckHash(const doc::BundledDocument& d) {
+  if (Sha256Hex(d.text()) != d.sha256()) {
+    throw std::runtime_error("bundle document " + d.kind() + " '" + d.name() +
+                             "': its text does not match sha256 " + d.sha256());
+  }
+}
+
+}  // namespace
+
+doc::MissionBundle BuildBundle(const std::string& mission_path, const RunSettings& settings) {
+  doc::MissionBundle bundle;
+  bundle.set_mission_name(mission_path);
+  bundle.set_mission_text(ReadFile(mission_path));
+  auto mission = mission::LoadMission(mission_path);
+  if (!mission.mission) Fail("mission " + mission_path + " does not load", mission.diagnostics);
+
+  // The aircraft and its powerplant references.
+  const std::string aircraft_path = mission.mission->aircraft_path;
+  auto aircraft_doc = config::LoadDocument(aircraft_path);
+  if (!aircraft_doc.ok()) Fail("aircraft " + aircraft_path + " does not load", aircraft_doc.diagnostics);
+  const auto* aircraft = dynamic_cast<const doc::Aircraft*>(aircraft_doc.message.get());
+  if (aircraft == nullptr) {
+    throw std::runtime_error(aircraft_path + ": the mission's aircraft is a " +
+                             aircraft_doc.type_name + ", not a hector.doc.Aircraft");
+  }
+  const auto& pp = aircraft->powerplant();
+  if (pp.engine().empty() || pp.combustor().empty() || pp.combustor_calibrations().empty()) {
+    throw std::runtime_error(
+        aircraft_path + ": field powerplant violates: a mission run needs powerplant.engine, "
+                        "powerplant.combustor and at least one powerplant.combustor_calibrations");
+  }
+  auto* a = bundle.mutable_aircraft();
+  a->set_kind("aircraft");
+  a->set_name(aircraft_path);
+  a->set_text(ReadFile(aircraft_path));
+  a->set_sha256(Sha256Hex(a->text()));
+
+  const std::string engine_path = Relative(aircraft_path, pp.engine());
+  auto engine = engine::ResolveEngineDocument(engine_path);
+  if (!engine.ok()) Fail("engine " + engine_path + " does not load", engine.diagnostics);
+  auto* e = bundle.mutable_engine();
+  e->set_kind("engine");
+  e->set_name(engine_path);
+  e->set_text(engine.text);
+  e->set_sha256(Sha256Hex(engine.text));
+
+  const std::string combustor_path = Relative(aircraft_path, pp.combustor());
+  for (const auto& c : pp.combustor_calibrations()) {
+    const std::string cal_path = Relative(aircraft_path, c);
+    auto combustor = emissions::LoadCombustor(combustor_path, cal_path);
+    if (!combustor.ok()) {
+      Fail("combustor " + combustor_path + " with calibration " + cal_path + " does not load",
+           combustor.diagnostics);
+    }
+    auto* d = bundle.add_combustors();
+    d->set_kind("combustor");
+    d->set_name(cal_path);
+    d->set_text(combustor.resolved_text);
+    d->set_sha256(combustor.sha256);
+    d->set_label(combustor.data_set);
+  }
+  auto* o = bundle.mutable_options();
+  o->set_schedule(settings.schedule);
+  o->set_tolerance(settings.tolerance);
+  o->set_max_iterations(settings.max_iterations);
+  o->set_run_id(settings.run_id);
+  return bundle;
+}
+
+LoadedJob LoadJob(const doc::MissionBundle& bundle) {
+  LoadedJob job;
+  // The mission's aircraft reference resolves to the bundled text, never to a local file.
+  config::ScopedDocumentOverlay overlay(
+      std::map<std::string, std::string>{{bundle.aircraft().name(), bundle.aircraft().text()}});
+  auto mission = mission::ParseMission(bundle.mission_name(), bundle.mission_text());
+  if (!mission.mission) Fail("mission " + bundle.mission_name() + " does not load", mission.diagnostics);
+  job.mission = *mission.mission;
+  job.profile = mission::SegmentMission(job.mission);
+
+  CheckHash(bundle.aircraft());
+  auto aircraft = trim::ParseAircraftModel(bundle.aircraft().name(), bundle.aircraft().text());
+  if (!aircraft.aircraft) Fail("aircraft " + bundle.aircraft().name() + " does not load", aircraft.diagnostics);
+  job.aircraft = std::make_shared<const trim::AircraftModel>(*aircraft.aircraft);
+  job.aircraft_ref = Ref("aircraft", bundle.aircraft().name(), bundle.aircraft().sha256());
+  job.documents.push_back({"aircraft", bundle.aircraft().name(), bundle.aircraft().text()});
+  auto aircraft_doc = config::ParseDocument(bundle.aircraft().name(), bundle.aircraft().text());
+  const auto* adoc = dynamic_cast<const doc::Aircraft*>(aircraft_doc.message.get());
+
+  CheckHash(bundle.engine());
+  auto engine = engine::ParseEngineModel(bundle.engine().name(), bundle.engine().text());
+  if (!engine.engine) Fail("engine " + bundle.engine().name() + " does not load", engine.diagnostics);
+  job.engine = std::make_shared<const engine::EngineModel>(*engine.engine);
+  job.engine_ref = Ref("engine", bundle.engine().name(), bundle.engine().sha256());
+  job.documents.push_back({"engine", bundle.engine().name(), bundle.engine().text()});
+
+  std::vector<std::string> calibrations;
+  for (const auto& c : bundle.combustors()) {
+    CheckHash(c);
+    auto combustor = emissions::ParseResolvedCombustor(c.name(), c.text());
+    if (!combustor.ok()) Fail("combustor " + c.name() + " does not load", combustor.diagnostics);
+    const std::string label = c.label().empty() ? combustor.data_set : c.label();
+    if (job.combustors.count(label) != 0) {
+      throw std::runtime_error("combustor calibration '" + label + "' appears twice (" + c.name() + ")");
+    }
+    job.combustors[label] = std::make_shared<const emissions::CombustorModel>(*combustor.model);
+    job.combustor_refs[label] = Ref("combustor", c.name(), c.sha256());
+    job.documents.push_back({"combustor", c.name(), c.text()});
+    calibrations.push_back(label);
+  }
+
+  auto& o = job.options;
+  o.schedule = mission::ParseSchedule(bundle.options().schedule().empty() ? "sequential"
+                                                                          : bundle.options().schedule());
+  if (bundle.options().tolerance() > 0.0) o.tolerance = bundle.options().tolerance();
+  if (bundle.options().max_iterations() > 0) o.max_iterations = bundle.options().max_iterations();
+  o.isa_deviation_K = job.mission.isa_deviation_K;
+  o.calibrations = calibrations;
+  {
+    // Reserve policy (mission.proto ReservePolicy; the mission struct does not carry it).
+    auto mdoc = config::ParseDocument(bundle.mission_name(), bundle.mission_text());
+    if (const auto* m = dynamic_cast<const doc::Mission*>(mdoc.message.get())) {
+      const auto& r = m->reserve();
+      using R = mission::ReservePolicy::Kind;
+      switch (r.policy_case()) {
+        case doc::ReservePolicy::kFixedKg: o.reserve = {R::kFixed, r.fixed_kg()}; break;
+        case doc::ReservePolicy::kTimeS: o.reserve = {R::kTime, r.time_s()}; break;
+        case doc::ReservePolicy::kFraction: o.reserve = {R::kFraction, r.fraction()}; break;
+        case doc::ReservePolicy::POLICY_NOT_SET: break;
+      }
+    }
+  }
+  auto& lim = o.aircraft;
+  lim.operating_mass_kg = job.aircraft->operating_mass_kg;
+  lim.max_takeoff_mass_kg = job.aircraft->max_takeoff_mass_kg;
+  lim.usable_fuel_kg = adoc != nullptr ? adoc->usable_fuel_capacity_kg() : 0.0;
+  lim.engine_count = job.aircraft->power.engine_count;
+  lim.power_available_per_engine_W = job.aircraft->power.power_available_per_engine_W;
+  lim.design_power_per_engine_W = job.engine->references.shaft_power_W;
+  lim.foca_max_power_per_engine_W = job.engine->references.shaft_power_W;
+  return job;
+}
+
+InProcessPorts MakeInProcessPorts(const LoadedJob& job) {
+  InProcessPorts p;
+  auto aircraft = job.aircraft;
+  p.trim = std::make_unique<ports::InProcessTrimPort>(
+      [aircraft](const v1::TrimRequest& rq, v1::TrimReply& rp) {
+        auto s = trim::SolveTrimBatch(*aircraft, rq, rp);
+        rp.status(dds::ToWire(s));
+        return s;
+      },
+      job.aircraft_ref, job.aircraft->power.engine_count);
+  auto engine = job.engine;
+  p.engine = std::make_unique<ports::InProcessEnginePort>(
+      [engine](const v1::EngineRequest& rq, v1::EngineReply& rp) {
+        auto s = engine::SolveEngineBatch(*engine, rq, rp);
+        rp.status(dds::ToWire(s));
+        return s;
+      },
+      job.engine_ref);
+  std::map<std::string, ports::CombustorBinding> bindings;
+  for (const auto& [label, model] : job.combustors) {
+    auto m = model;
+    bindings[label] = {job.combustor_refs.at(label),
+                       [m](const v1::EmissionsRequest& rq, v1::EmissionsReply& rp) {
+                         auto s = emissions::SolveEmissionsBatch(*m, rq, rp);
+                         rp.status(dds::ToWire(s));
+                         return s;
+                       }};
+  }
+  p.emissions = std::make_unique<ports::InProcessEmissionsPort>(std::move(bindings));
+  return p;
+}
+
+void FillModelProvenance(const LoadedJob& job, mission::MissionResult& result) {
+  auto& m = result.provenance.models;
+  m["aircraft"] = job.aircraft_ref.name() + " sha256:" + job.aircraft_ref.sha256();
+  m["engine"] = job.engine_ref.name() + " sha256:" + job.engine_ref.sha256();
+  for (const auto& [label, ref] : job.combustor_refs) {
+    m["combustor." + label] = ref.name() + " sha256:" + ref.sha256();
+  }
+}
+
+}  // namespace hector::job

@@ -1,0 +1,160 @@
+#pragma once
+// Implementations of the orchestrator core's ports (hector/mission/ports.hpp):
+//  - InProcess*Port: call a model's batch solver (the same Solve*Batch the service runs) in this
+//    process, synchronously; no DDS participant.
+//  - Dds*Port: send the same v1 request through a dds::RequestClient (many requests in flight,
+//    spread over every live replica, re-sent on timeout).
+// Both build requests and read replies with port_wire, so their answers are bit-identical.
+#include <atomic>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "emissions_msgsPubSubTypes.h"
+#include "engine_msgsPubSubTypes.h"
+#include "hector/common/status.hpp"
+#include "hector/dds/request_client.hpp"
+#include "hector/mission/mission_result.hpp"
+#include "hector/mission/ports.hpp"
+#include "trim_msgsPubSubTypes.h"
+
+namespace hector::ports {
+
+using TrimSolver = std::function<Status(const v1::TrimRequest&, v1::TrimReply&)>;
+using EngineSolver = std::function<Status(const v1::EngineRequest&, v1::EngineReply&)>;
+using EmissionsSolver = std::function<Status(const v1::EmissionsRequest&, v1::EmissionsReply&)>;
+
+/// Counts requests, points and the largest number in flight at once (thread-safe).
+class CounterSet {
+ public:
+  void Begin(std::size_t points);
+  void End();
+  mission::PortCounters Get() const;
+
+ private:
+  mutable std::mutex mutex_;
+  mission::PortCounters counters_;
+  std::uint64_t in_flight_ = 0;
+};
+
+class InProcessTrimPort final : public mission::TrimPort {
+ public:
+  InProcessTrimPort(TrimSolver solver, v1::ModelRef aircraft, int engine_count);
+  std::future<std::vector<mission::TrimAnswer>> Submit(
+      std::vector<mission::TrimQuery> queries) override;
+  mission::PortCounters counters() const override { return counters_.Get(); }
+
+ private:
+  TrimSolver solver_;
+  v1::ModelRef aircraft_;
+  int engine_count_;
+  CounterSet counters_;
+};
+
+class InProcessEnginePort final : public mission::EnginePort {
+ public:
+  InProcessEnginePort(EngineSolver solver, v1::ModelRef engine);
+  std::future<std::vector<mission::EngineAnswer>> Submit(
+      std::vector<mission::EngineQuery> queries) override;
+  mission::PortCounters counters() const override { return counters_.Get(); }
+
+ private:
+  EngineSolver solver_;
+  v1::ModelRef engine_;
+  CounterSet counters_;
+};
+
+/// One combustor model (reference + solver) per calibration name.
+struct CombustorBinding {
+  v1::ModelRef combustor;
+  EmissionsSolver solver;  // in-process only
+};
+
+class InProcessEmissionsPort final : public mission::EmissionsPort {
+ public:
+  explicit InProcessEmissionsPort(std::map<std::string, CombustorBinding> calibrations);
+  std::future<std::vector<mission::EmissionsAnswer>> Submit(
+      std::vector<mission::EmissionsQuery> queries) override;
+  mission::PortCounters counters() const override { return counters_.Get(); }
+
+ private:
+  std::map<std::string, CombustorBinding> calibrations_;
+  CounterSet counters_;
+};
+
+/// Client settings shared by the DDS ports.
+struct DdsPortOptions {
+  std::string run_id;
+  std::chrono::milliseconds timeout{30000};   // per request, all attempts
+  std::uint32_t max_attempts = 3;
+  std::size_t window = 64;
+};
+
+using TrimClient = dds::RequestClient<v1::TrimRequest, v1::TrimRequestPubSubType, v1::TrimReply,
+                                      v1::TrimReplyPubSubType>;
+using EngineClient = dds::RequestClient<v1::EngineRequest, v1::EngineRequestPubSubType,
+                                        v1::EngineReply, v1::EngineReplyPubSubType>;
+using EmissionsClient = dds::RequestClient<v1::EmissionsRequest, v1::EmissionsRequestPubSubType,
+                                           v1::EmissionsReply, v1::EmissionsReplyPubSubType>;
+
+class DdsTrimPort final : public mission::TrimPort {
+ public:
+  DdsTrimPort(dds::Participant& participant, v1::ModelRef aircraft, int engine_count,
+              const DdsPortOptions& options);
+  std::future<std::vector<mission::TrimAnswer>> Submit(
+      std::vector<mission::TrimQuery> queries) override;
+  mission::PortCounters counters() const override { return counters_.Get(); }
+  TrimClient& client() { return client_; }
+
+ private:
+  TrimClient client_;
+  v1::ModelRef aircraft_;
+  int engine_count_;
+  std::shared_ptr<CounterSet> counters_ptr_ = std::make_shared<CounterSet>();
+  CounterSet& counters_ = *counters_ptr_;
+};
+
+class DdsEnginePort final : public mission::EnginePort {
+ public:
+  DdsEnginePort(dds::Participant& participant, v1::ModelRef engine, const DdsPortOptions& options);
+  std::future<std::vector<mission::EngineAnswer>> Submit(
+      std::vector<mission::EngineQuery> queries) override;
+  mission::PortCounters counters() const override { return counters_.Get(); }
+  EngineClient& client() { return client_; }
+
+ private:
+  EngineClient client_;
+  v1::ModelRef engine_;
+  std::shared_ptr<CounterSet> counters_ptr_ = std::make_shared<CounterSet>();
+  CounterSet& counters_ = *counters_ptr_;
+};
+
+class DdsEmissionsPort final : public mission::EmissionsPort {
+ public:
+  DdsEmissionsPort(dds::Participant& participant, std::map<std::string, v1::ModelRef> combustors,
+                   const DdsPortOptions& options);
+  std::future<std::vector<mission::EmissionsAnswer>> Submit(
+      std::vector<mission::EmissionsQuery> queries) override;
+  mission::PortCounters counters() const override { return counters_.Get(); }
+  EmissionsClient& client() { return client_; }
+
+ private:
+  EmissionsClient client_;
+  std::map<std::string, v1::ModelRef> combustors_;
+  std::shared_ptr<CounterSet> counters_ptr_ = std::make_shared<CounterSet>();
+  CounterSet& counters_ = *counters_ptr_;
+};
+
+/// Service records (instance id, requests answered) of a client, for the result provenance.
+template <class Client>
+std::vector<mission::ServiceRecord> ServiceRecords(const std::string& service, const Client& c) {
+  std::vector<mission::ServiceRecord> out;
+  for (const auto& [instance, n] : c.counters().answered_per_replica) {
+    out.push_back({service, instance, n, 0});
+  }
+  return out;
+}
+
+}  // namespace hector::ports

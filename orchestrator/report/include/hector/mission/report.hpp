@@ -1,0 +1,60 @@
+#pragma once
+// hector_mission_report: the ONE writer of mission results (issue 8) — the JSON result document,
+// the CSV time history (one row per segment, the same fields as the JSON segments), the
+// time-history plots (the paper's figures 12–17 style, through gnuplot) and the text summary
+// (the paper's tables 2 and 3). Used by `hector run --in-process` and by service runs alike.
+// No DDS, no protobuf.
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "hector/mission/mission_result.hpp"
+
+namespace hector::mission {
+
+/// The result document. Top-level keys of the issue: mission, converged, iterations, time_s,
+/// range_km, fuel_burn_kg, co2_kg, h2o_kg, nox_kg{calibration}, takeoff_fuel_kg, reserve_kg,
+/// p_mean_hp, wf_mean_kg_per_s, ei_nox_mean_g_per_kg{calibration, foca}, foca{fuel_burn_kg,
+/// nox_kg{…}, re_fuel_burn_pct, re_nox_pct{…}, …}, infeasible (null | object), segments[],
+/// provenance{…}; plus status, message, history[], reserve_policy, takeoff_mass_kg, idle_*,
+/// engine_count, mean_altitude_m, mean_mach. Every number is one JSON number (booleans of the
+/// segments are 0/1, as in the CSV).
+nlohmann::json ResultToJson(const MissionResult& result);
+/// ResultToJson(result).dump(indent).
+std::string WriteJson(const MissionResult& result, int indent = 2);
+/// The inverse of ResultToJson (exact: doubles round-trip), so a result that travelled as its
+/// JSON document is written by the same writer. Throws hector::ModelError naming the bad key.
+MissionResult ResultFromJson(const nlohmann::json& document);
+
+/// The CSV column names (segment fields; per-calibration fields as `name.calibration`).
+std::vector<std::string> CsvColumns(const MissionResult& result);
+/// Header line plus one row per segment.
+std::string WriteCsv(const MissionResult& result);
+
+/// Writes `text` to `path` (creating parent directories); throws hector::ModelError on failure.
+void WriteTextFile(const std::filesystem::path& path, const std::string& text);
+
+struct PlotOptions {
+  std::string format = "svg";       // "svg" | "png"
+  std::string gnuplot = "gnuplot";  // executable name (searched in PATH) or path
+  int width_px = 900;
+  int height_px = 540;
+};
+/// The gnuplot executable found in PATH (or as given), empty if none.
+std::string FindGnuplot(const std::string& name = "gnuplot");
+/// Writes the time-history plots into `dir`: power_fuel_flow, power_nox_rate, co2_rate, tet_sfc
+/// (versus time), p3_nox_climb and t3_nox_climb (P3 and T3 versus NOx rate in the climb), plus
+/// the data and gnuplot script they come from. Returns the image paths. Throws hector::ModelError
+/// with an install hint when gnuplot is missing, or when it fails.
+std::vector<std::filesystem::path> WritePlots(const MissionResult& result,
+                                              const std::filesystem::path& dir,
+                                              const PlotOptions& options = {});
+
+/// The text summary: mission totals (the paper's table 2: time, range, fuel, CO2, H2O, NOx per
+/// calibration), mean quantities and FOCA comparison (table 3: P_mean, Wf_mean, EI_NOx at P_mean,
+/// simplified estimates and relative errors), fuel iterations, infeasibility, services.
+std::string FormatSummary(const MissionResult& result);
+
+}  // namespace hector::mission

@@ -1,0 +1,21 @@
+# Orchestrator core (mission loop against fake ports) and the result writer (issue 8). Label unit:
+# no DDS, no services.
+hector_gtest(mission_runner_test unit SOURCES mission_runner_test.cpp
+             LIBS hector_mission_core hector_mission_config)
+hector_gtest(mission_report_test unit SOURCES report_test.cpp
+             LIBS hector_mission_report nlohmann_json::nlohmann_json)
+
+# The loop on the real cores through the in-process ports (no DDS participant): dt convergence and
+# schedule agreement on PATM.
+if(TARGET hector_mission_job)
+  hector_gtest(real_mission_test unit TIMEOUT 600 SOURCES real_mission_test.cpp
+               LIBS hector_mission_job)
+endif()
+
+# Benchmark: the loop's own cost against synchronous fakes (run by hand, never a ctest).
+add_executable(hector-mission-loop-bench mission_loop_bench.cpp)
+target_link_libraries(hector-mission-loop-bench PRIVATE hector_mission_core hector_mission_config
+                      hector_mission_report)
+target_include_directories(hector-mission-loop-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(hector-mission-loop-bench PRIVATE HECTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+hector_target_warnings(hector-mission-loop-bench)

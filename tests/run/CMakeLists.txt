@@ -1,0 +1,12 @@
+# The mission job through the orchestrator: command handler (unit), `hector run` through spawned
+# services against --in-process (integration), PATM and LEM (validation).
+hector_gtest(run_registry_test unit SOURCES run_registry_test.cpp LIBS hector_orchestrator_node)
+hector_gtest(run_service_test integration DOMAIN 14 LOCK TIMEOUT 600
+             SOURCES run_service_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(run_service_test hector hector-trim hector-engine hector-emissions
+                 hector-orchestrator)
+hector_gtest(result_codec_test unit TIMEOUT 120 SOURCES result_codec_test.cpp
+             LIBS hector_mission_job hector_mission_report)
+hector_gtest(mission_validation_test validation TIMEOUT 900 SOURCES mission_validation_test.cpp
+             LIBS hector_mission_job hector_mission_report nlohmann_json::nlohmann_json)
+add_dependencies(mission_validation_test hector)
