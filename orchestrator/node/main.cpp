@@ -106,9 +106,9 @@ class Executor {
     prov.strings["orchestrator"] = instance_;
     prov.strings["run_id"] = context.run_id;
     prov.strings["services"] = "dds";
-    for (auto& r : ports::ServiceRecords("trim", trim.client())) prov.services.push_back(r);
-    for (auto& r : ports::ServiceRecords("engine", engine.client())) prov.services.push_back(r);
-    for (auto& r : ports::ServiceRecords("emissions", emissions.client())) prov.services.push_back(r);
+    for (auto& r : trim.records()) prov.services.push_back(r);
+    for (auto& r : engine.records()) prov.services.push_back(r);
+    for (auto& r : emissions.records()) prov.services.push_back(r);
     prov.numbers["resent_requests"] = static_cast<double>(
         trim.client().counters().resent + engine.client().counters().resent +
         emissions.client().counters().resent);

@@ -33,6 +33,20 @@ void CounterSet::End() {
   if (in_flight_ > 0) --in_flight_;
 }
 
+void CounterSet::Served(const std::string& instance, std::size_t points) {
+  std::lock_guard lock(mutex_);
+  auto& r = served_[instance];
+  ++r.first;
+  r.second += points;
+}
+
+std::vector<mission::ServiceRecord> CounterSet::Records(const std::string& service) const {
+  std::lock_guard lock(mutex_);
+  std::vector<mission::ServiceRecord> out;
+  for (const auto& [instance, r] : served_) out.push_back({service, instance, r.first, r.second});
+  return out;
+}
+
 mission::PortCounters CounterSet::Get() const {
   std::lock_guard lock(mutex_);
   return counters_;
@@ -132,6 +146,7 @@ std::future<std::vector<mission::TrimAnswer>> DdsTrimPort::Submit(
                                             engines = engine_count_]() mutable {
     auto result = future.get();
     counters->End();
+    if (result.reply) counters->Served(result.server_instance, n);
     if (!result.reply) {
       return FailedAnswers<mission::TrimAnswer>(n, "trim request: " + Describe(result.status));
     }
@@ -154,6 +169,7 @@ std::future<std::vector<mission::EngineAnswer>> DdsEnginePort::Submit(
                     [future = std::move(future), n, counters = counters_ptr_]() mutable {
                       auto result = future.get();
                       counters->End();
+                      if (result.reply) counters->Served(result.server_instance, n);
                       if (!result.reply) {
                         return FailedAnswers<mission::EngineAnswer>(
                             n, "engine request: " + Describe(result.status));
@@ -205,6 +221,9 @@ std::future<std::vector<mission::EmissionsAnswer>> DdsEmissionsPort::Submit(
                               "no combustor calibration '" + part.missing + "' in this run");
                         } else {
                           auto result = part.future.get();
+                          if (result.reply) {
+                            counters->Served(result.server_instance, part.indices.size());
+                          }
                           answers = result.reply
                                         ? FromEmissionsReply(*result.reply, part.indices.size())
                                         : FailedAnswers<mission::EmissionsAnswer>(

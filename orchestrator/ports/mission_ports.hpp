@@ -31,12 +31,17 @@ class CounterSet {
  public:
   void Begin(std::size_t points);
   void End();
+  /// A reply from `instance` answered a request of `points` points.
+  void Served(const std::string& instance, std::size_t points);
   mission::PortCounters Get() const;
+  /// Requests and points answered per server instance (provenance).
+  std::vector<mission::ServiceRecord> Records(const std::string& service) const;
 
  private:
   mutable std::mutex mutex_;
   mission::PortCounters counters_;
   std::uint64_t in_flight_ = 0;
+  std::map<std::string, std::pair<std::uint64_t, std::uint64_t>> served_;
 };
 
 class InProcessTrimPort final : public mission::TrimPort {
@@ -107,6 +112,7 @@ class DdsTrimPort final : public mission::TrimPort {
       std::vector<mission::TrimQuery> queries) override;
   mission::PortCounters counters() const override { return counters_.Get(); }
   TrimClient& client() { return client_; }
+  std::vector<mission::ServiceRecord> records() const { return counters_.Records("trim"); }
 
  private:
   TrimClient client_;
@@ -123,6 +129,7 @@ class DdsEnginePort final : public mission::EnginePort {
       std::vector<mission::EngineQuery> queries) override;
   mission::PortCounters counters() const override { return counters_.Get(); }
   EngineClient& client() { return client_; }
+  std::vector<mission::ServiceRecord> records() const { return counters_.Records("engine"); }
 
  private:
   EngineClient client_;
@@ -139,6 +146,7 @@ class DdsEmissionsPort final : public mission::EmissionsPort {
       std::vector<mission::EmissionsQuery> queries) override;
   mission::PortCounters counters() const override { return counters_.Get(); }
   EmissionsClient& client() { return client_; }
+  std::vector<mission::ServiceRecord> records() const { return counters_.Records("emissions"); }
 
  private:
   EmissionsClient client_;
@@ -146,15 +154,5 @@ class DdsEmissionsPort final : public mission::EmissionsPort {
   std::shared_ptr<CounterSet> counters_ptr_ = std::make_shared<CounterSet>();
   CounterSet& counters_ = *counters_ptr_;
 };
-
-/// Service records (instance id, requests answered) of a client, for the result provenance.
-template <class Client>
-std::vector<mission::ServiceRecord> ServiceRecords(const std::string& service, const Client& c) {
-  std::vector<mission::ServiceRecord> out;
-  for (const auto& [instance, n] : c.counters().answered_per_replica) {
-    out.push_back({service, instance, n, 0});
-  }
-  return out;
-}
 
 }  // namespace hector::ports
