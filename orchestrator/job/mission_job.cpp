@@ -7,6 +7,7 @@
 
 #include "emissions_wire.hpp"
 #include "engine_wire.hpp"
+#include "hector/common/build_info.hpp"
 #include "hector/common/sha256.hpp"
 #include "hector/config/document.hpp"
 #include "hector/emissions/combustor_loader.hpp"
@@ -232,6 +233,8 @@ InProcessPorts MakeInProcessPorts(const LoadedJob& job) {
 }
 
 void FillModelProvenance(const LoadedJob& job, mission::MissionResult& result) {
+  result.provenance.strings["hector_version"] = std::string(Version());
+  result.provenance.strings["interface_hash"] = std::string(InterfaceHash());
   auto& m = result.provenance.models;
   m["aircraft"] = job.aircraft_ref.name() + " sha256:" + job.aircraft_ref.sha256();
   m["engine"] = job.engine_ref.name() + " sha256:" + job.engine_ref.sha256();
