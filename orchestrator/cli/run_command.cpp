@@ -162,11 +162,7 @@ int Run(const RunArgs& args, const dds::CommonFlags& flags) {
     auto ports = job::MakeInProcessPorts(job);
     auto options = job.options;
     options.on_progress = [&args](const mission::MissionProgress& m) {
-      char text[160];
-      std::snprintf(text, sizeof text, "%s iteration %d segment %d/%d residual %.3g",
-                    mission::StageName(m.stage), m.iteration, m.segment, m.segment_count,
-                    m.last_residual);
-      ProgressLine(args.quiet, text);
+      ProgressLine(args.quiet, job::DescribeProgress(m));
     };
     auto result = mission::RunMission(job.mission.name, job.profile, ports.ports(), options);
     job::FillModelProvenance(job, result);

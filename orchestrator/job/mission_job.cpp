@@ -1,5 +1,6 @@
 #include "mission_job.hpp"
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -230,6 +231,14 @@ InProcessPorts MakeInProcessPorts(const LoadedJob& job) {
   }
   p.emissions = std::make_unique<ports::InProcessEmissionsPort>(std::move(bindings));
   return p;
+}
+
+std::string DescribeProgress(const mission::MissionProgress& m) {
+  char text[160];
+  std::snprintf(text, sizeof text, "%s iteration %d segment %d/%d residual %.3g",
+                mission::StageName(m.stage), m.iteration, m.segment, m.segment_count,
+                m.last_residual);
+  return text;
 }
 
 void FillModelProvenance(const LoadedJob& job, mission::MissionResult& result) {

@@ -64,6 +64,10 @@ struct InProcessPorts {
 };
 InProcessPorts MakeInProcessPorts(const LoadedJob& job);
 
+/// One line of progress ("flight iteration 2 segment 120/352 residual 1.6e-03"): the CLI's
+/// progress line and the orchestrator's status message.
+std::string DescribeProgress(const mission::MissionProgress& progress);
+
 /// Fills the model references of the provenance (kind -> "name sha256").
 void FillModelProvenance(const LoadedJob& job, mission::MissionResult& result);
 

@@ -76,11 +76,7 @@ class Executor {
       p.segments_done(static_cast<std::uint32_t>(m.segment));
       p.state(std::string("running:") + mission::StageName(m.stage));
       progress_.Write(p);
-      char text[160];
-      std::snprintf(text, sizeof text, "%s iteration %d segment %d/%d residual %.3g",
-                    mission::StageName(m.stage), m.iteration, m.segment, m.segment_count,
-                    m.last_residual);
-      context.set_progress(text);
+      context.set_progress(job::DescribeProgress(m));
     };
     options.on_segment = [&](int iteration, const mission::SegmentRecord& r) {
       v1::MissionSegment s;

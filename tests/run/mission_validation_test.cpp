@@ -50,6 +50,9 @@ TEST(MissionValidation, PatmAndLemConverge) {
 TEST(MissionValidation, PatmFuelReproducedOfflineFromTheTrimAndEngineCommands) {
   auto r = RunInProcess("data/missions/patm.textproto");
   ASSERT_TRUE(r.converged) << r.message;
+  const auto profile =
+      LoadJob(BuildBundle(test::SourcePath("data/missions/patm.textproto"), RunSettings{})).profile;
+  ASSERT_EQ(profile.segments.size(), r.segments.size());
   const std::string aircraft = test::SourcePath("data/aircraft/bo105.textproto");
   const std::string engine = test::SourcePath("data/engines/allison-250-c20b.textproto");
   const int n_engines = r.engine_count;
@@ -63,10 +66,10 @@ TEST(MissionValidation, PatmFuelReproducedOfflineFromTheTrimAndEngineCommands) {
     if (s.idle) {
       power_hp[k] = s.engine_power_W / units::kWattsPerHorsepower;  // idle: no trim (methodology §0)
     } else {
-      // The trim takes the airspeed along the path (a vertical climb: the climb rate).
-      const double v = s.airspeed_m_per_s < std::abs(s.climb_rate_m_per_s)
-                           ? std::hypot(s.airspeed_m_per_s, s.climb_rate_m_per_s)
-                           : s.airspeed_m_per_s;
+      // The airspeed along the path exactly as the loop wires it (a vertical climb: the climb
+      // rate), from the one wiring function.
+      const double v =
+          mission::MakeTrimQuery(profile.segments[k], s.aum_kg, 0.0, {}).airspeed_m_per_s;
       auto t = test::RunCommand(
           {test::BinPath("hector"), "trim", "--in-process", "--json", "--aircraft", aircraft,
            "--speed-kt", Num(v / units::kMetresPerSecondPerKnot), "--altitude-m",
