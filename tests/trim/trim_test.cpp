@@ -305,7 +305,9 @@ TEST(TrimCore, IntakeMomentumDrag) {
   // Off by default; on, a drag n ṁ V along the free stream at the CG, which the rotor pays for:
   // the extra main-rotor power is the parasite power ΔD V over the rotor's propulsive
   // efficiency (<= 1), plus the small profile/induced change from the extra disc tilt.
-  const auto& a = Bo105();
+  // The Bo 105 document has it on (its engine model credits ram): start from it switched off.
+  auto a = Bo105();
+  a.power.intake_momentum_drag = false;
   Options o;
   const auto fc = Level(80.0);
   const auto off = Trim(a, fc, o);
@@ -333,6 +335,52 @@ TEST(TrimCore, IntakeMomentumDrag) {
   const auto hover = Trim(with, Level(0.0), o);
   ASSERT_TRUE(hover.converged());
   for (double f : hover.evaluation.intake_momentum.force_N) EXPECT_EQ(f, 0.0);
+}
+
+TEST(TrimAircraftDocument, SkewGradientLawIsAnInputOfTheDocument) {
+  std::ifstream in(HECTOR_BO105_FILE);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string base = text.str();
+  // The Bo 105 file states its law; replace the inflow block by each law, and drop it (DREES).
+  const auto begin = base.find("  inflow {");
+  ASSERT_NE(begin, std::string::npos);
+  const auto end = base.find("}\n", begin);
+  ASSERT_NE(end, std::string::npos);
+  const auto with = [&](const std::string& block) {
+    return base.substr(0, begin) + block + base.substr(end + 2);
+  };
+  const std::pair<std::string, SkewGradient> laws[] = {
+      {"  inflow { skew_gradient: DREES }\n", SkewGradient::kDrees},
+      {"  inflow { skew_gradient: COLEMAN }\n", SkewGradient::kColeman},
+      {"  inflow { skew_gradient: PITT_PETERS }\n", SkewGradient::kPittPeters},
+      {"", SkewGradient::kDrees}};  // absent: an old document keeps its meaning
+  for (const auto& [block, law] : laws) {
+    const auto loaded = ParseAircraftModel("bo105-law.textproto", with(block));
+    ASSERT_TRUE(loaded.aircraft.has_value()) << block;
+    EXPECT_EQ(loaded.aircraft->main_rotor.skew_gradient, law) << block;
+  }
+  const auto bad =
+      ParseAircraftModel("bo105-bad.textproto", with("  inflow { skew_gradient: 7 }\n"));
+  EXPECT_FALSE(bad.aircraft.has_value());
+  std::string all;
+  for (const auto& d : bad.diagnostics) all += d.ToString() + "\n";
+  EXPECT_NE(all.find("main_rotor.inflow.skew_gradient"), std::string::npos) << all;
+  // The law only acts through the skewed inflow: the uniform-inflow trim ignores it, while the
+  // skewed trims differ (Pitt–Peters kx = 15π/32 x Coleman's, so a larger lateral cyclic in the
+  // low-speed hump).
+  auto coleman = Bo105(), pitt_peters = Bo105();
+  coleman.main_rotor.skew_gradient = SkewGradient::kColeman;
+  pitt_peters.main_rotor.skew_gradient = SkewGradient::kPittPeters;
+  Options uniform;
+  uniform.rotor.inflow = InflowModel::kUniform;
+  const auto uc = Trim(coleman, Level(25.0), uniform), up = Trim(pitt_peters, Level(25.0), uniform);
+  ASSERT_TRUE(uc.converged() && up.converged());
+  EXPECT_EQ(uc.controls.AsArray(), up.controls.AsArray());
+  const auto sc = Trim(coleman, Level(25.0), Options{}),
+             sp = Trim(pitt_peters, Level(25.0), Options{});
+  ASSERT_TRUE(sc.converged() && sp.converged());
+  EXPECT_GT(sp.controls.theta1c_rad, sc.controls.theta1c_rad + 0.1 * kDeg);
 }
 
 TEST(TrimCore, SameRequestGivesBitIdenticalResults) {

@@ -31,7 +31,7 @@ Status SolveTrimBatch(const AircraftModel& aircraft, const v1::TrimRequest& requ
   Options options;
   switch (request.inflow()) {
     case v1::kInflowUniform: options.rotor.inflow = InflowModel::kUniform; break;
-    case v1::kInflowSkewed: options.rotor.inflow = InflowModel::kDrees; break;
+    case v1::kInflowSkewed: options.rotor.inflow = InflowModel::kSkewed; break;
     default: {
       Status bad{StatusCode::kBadRequest, "inflow model not implemented (uniform|skewed)"};
       reply.points().resize(request.points().size());

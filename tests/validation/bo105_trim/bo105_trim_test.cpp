@@ -203,10 +203,26 @@ TEST(Bo105TrimFlightTest, LateralCyclicHumpSkewedNotUniform) {
   // Uniform inflow: no hump (θ1c at low speed not above its 60 kt value by more than 0.2 deg).
   EXPECT_LE(uniform_low - uniform_60, 0.2);
   EXPECT_GT(peak - skewed_60, 0.2);  // the skewed run does show a hump
+  // For information: the hump with each skew-gradient law (same Δf; the document's law is the
+  // one tested above).
+  const std::pair<const char*, SkewGradient> laws[] = {{"drees", SkewGradient::kDrees},
+                                                       {"coleman", SkewGradient::kColeman},
+                                                       {"pitt-peters", SkewGradient::kPittPeters}};
+  for (const auto& [name, law] : laws) {
+    AircraftModel a = Bo105();
+    a.main_rotor.skew_gradient = law;
+    double p = -1e9, p_kt = 0.0;
+    for (double kt = 20.0; kt <= 30.0; kt += 5.0) {
+      const double v = Theta1c(TrimAt(std::string("law-") + name, a, Options{}, kt));
+      if (v > p) p = v, p_kt = kt;
+    }
+    std::printf("  %-12s hump peak %.3f deg at %.0f kt\n", name, p, p_kt);
+  }
   if (peak < 2.0) {
     GTEST_SKIP() << "skewed-inflow hump peak " << peak << " deg at " << peak_kt
-                 << " kt, below the 2 deg target (flight test 2.86 deg at 23 kt): the Drees "
-                    "gradient on a first-harmonic centre-spring rotor gives ~1.8 deg.";
+                 << " kt, below the 2 deg target (flight test 2.86 deg at 23 kt): a linear "
+                    "longitudinal skew gradient on a first-harmonic centre-spring rotor "
+                    "(Pitt-Peters ~2.0, Drees ~1.8, Coleman ~1.4 deg).";
   }
 }
 
@@ -230,6 +246,9 @@ const TrimResult& Helisim(double kt) {
   static const AircraftModel a = [] {
     AircraftModel m = Bo105();
     m.delta_drag_area_m2 = 0.0;
+    // Identical inputs (methodology §2.3): Helisim has no intake momentum drag, so neither does
+    // the like-for-like run (the calibrated model carries it with the engine's ram credit).
+    m.power.intake_momentum_drag = false;
     return m;
   }();
   Options o;
@@ -322,31 +341,52 @@ TEST(Bo105TrimSensitivity, SteadyTurn) {
   ASSERT_TRUE(r0.converged() && r1.converged());
   const auto& e = r1.evaluation;
   double aero[3] = {0, 0, 0};
-  for (const Load* l :
-       {&e.main_rotor, &e.tail_rotor, &e.fuselage, &e.stabiliser, &e.fin, &e.download}) {
+  for (const Load* l : {&e.main_rotor, &e.tail_rotor, &e.fuselage, &e.stabiliser, &e.fin,
+                        &e.download, &e.intake_momentum}) {
     for (int i = 0; i < 3; ++i) aero[i] += l->force_N[i];
   }
   const double n = std::sqrt(aero[0] * aero[0] + aero[1] * aero[1] + aero[2] * aero[2]) /
                    (2200.0 * isa::kGravity_m_per_s2);
   const double up = r1.power.total_W / r0.power.total_W - 1.0;
-  const double bank = r1.controls.roll_rad * kDeg;
-  const double bank_change = (r1.controls.roll_rad - r0.controls.roll_rad) * kDeg;
+  // Bank (methodology §2.3: "bank atan(Vω/g) = 28.1 ± 0.5 deg"): in a coordinated turn the bank
+  // is the tilt of the apparent-gravity vector, i.e. of the aerodynamic resultant that balances
+  // it, from the earth vertical, about the flight path: atan2(F·h, -F·d) with d the earth
+  // vertical (down) and h = d × V/|d × V| the horizontal normal to the path (towards the centre
+  // of a right turn), both in body axes from the trimmed attitude. It is 0 in straight flight.
+  // The fuselage roll attitude Φ is not the bank: it differs from it by the lateral offset of
+  // the straight-flight trim (tail-rotor thrust balanced by a lateral rotor tilt, Φ ≈ -3.4 deg
+  // for the Bo 105), which is printed for information.
+  auto bank_deg = [](const TrimResult& r, const double* f) {
+    const double th = r.controls.pitch_rad, ph = r.controls.roll_rad;
+    const double d[3] = {-std::sin(th), std::sin(ph) * std::cos(th), std::cos(ph) * std::cos(th)};
+    const auto& v = r.evaluation.body_velocity_m_per_s;
+    double h[3] = {d[1] * v[2] - d[2] * v[1], d[2] * v[0] - d[0] * v[2], d[0] * v[1] - d[1] * v[0]};
+    const double hn = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+    const double fh = (f[0] * h[0] + f[1] * h[1] + f[2] * h[2]) / hn;
+    const double fd = f[0] * d[0] + f[1] * d[1] + f[2] * d[2];
+    return std::atan2(fh, -fd) * kDeg;
+  };
+  const double bank = bank_deg(r1, aero);
+  const double roll = r1.controls.roll_rad * kDeg;
   std::printf(
-      "5 deg/s at 60 m/s: roll %.2f deg (straight-flight roll %.2f, change %.2f; target "
-      "bank 28.1 +- 0.5), load factor %.4f (1.134), power +%.1f %% (5-15 %%)\n",
-      bank, r0.controls.roll_rad * kDeg, bank_change, n, up * 100.0);
+      "5 deg/s at 60 m/s: bank %.2f deg (tilt of the apparent gravity; target 28.1 +- 0.5), "
+      "roll attitude %.2f deg (straight-flight roll %.2f, change %.2f), load factor %.4f "
+      "(1.134), power +%.1f %% (5-15 %%)\n",
+      bank, roll, r0.controls.roll_rad * kDeg, roll - r0.controls.roll_rad * kDeg, n, up * 100.0);
   EXPECT_NEAR(n, 1.134, 0.005);
+  EXPECT_NEAR(bank, 28.1, 0.5);
   std::string problems;
-  if (std::abs(bank - 28.1) > 0.5) {
-    problems += "roll attitude " + std::to_string(bank) +
-                " deg vs bank 28.1 +- 0.5 (change from "
-                "straight flight " +
-                std::to_string(bank_change) +
-                " deg; the straight-flight "
-                "roll offset of the tail-rotor thrust is included in the attitude); ";
-  }
   if (up < 0.05 || up > 0.15) {
-    problems += "power up " + std::to_string(up * 100.0) + " % (target 5-15 %); ";
+    // What momentum theory allows at this speed: the ideal induced power's share of the
+    // straight-flight total times its growth in the turn (about n² - 1).
+    const double induced_share = r0.evaluation.ideal_induced_power_W / r0.power.total_W;
+    const double induced_up =
+        (r1.evaluation.ideal_induced_power_W - r0.evaluation.ideal_induced_power_W) /
+        r0.power.total_W;
+    problems +=
+        "power up " + std::to_string(up * 100.0) + " % (target 5-15 %; ideal induced power is " +
+        std::to_string(induced_share * 100.0) + " % of the straight-flight total and adds " +
+        std::to_string(induced_up * 100.0) + " % in the turn); ";
   }
   if (!problems.empty()) GTEST_SKIP() << problems << "Reported for decision.";
 }

@@ -1,6 +1,7 @@
 #include "hector/trim/aircraft_loader.hpp"
 
 #include <cmath>
+#include <string>
 
 #include "hector/config/document.hpp"
 #include "hector/proto/aircraft.pb.h"
@@ -74,6 +75,26 @@ LoadedAircraft Convert(config::LoadedDocument doc, const std::string& path) {
   m.main_rotor.drag_rise_exponent = r.drag_rise_exponent();
   m.main_rotor.clockwise_seen_from_above = r.clockwise_seen_from_above();
   m.main_rotor.stall_angle_rad = r.stall_angle_deg() * kRadPerDeg;
+  switch (r.inflow().skew_gradient()) {
+    case doc::MainRotorInflow::DREES:
+      m.main_rotor.skew_gradient = SkewGradient::kDrees;
+      break;
+    case doc::MainRotorInflow::COLEMAN:
+      m.main_rotor.skew_gradient = SkewGradient::kColeman;
+      break;
+    case doc::MainRotorInflow::PITT_PETERS:
+      m.main_rotor.skew_gradient = SkewGradient::kPittPeters;
+      break;
+    default:
+      // An open proto3 enum keeps an unknown number (`skew_gradient: 7`): refused here.
+      out.diagnostics.push_back({config::Diagnostic::Severity::kError,
+                                 {path, 1, 1},
+                                 "main_rotor.inflow.skew_gradient",
+                                 "value " +
+                                     std::to_string(static_cast<int>(r.inflow().skew_gradient())) +
+                                     " violates: one of DREES, COLEMAN, PITT_PETERS"});
+      return out;
+  }
   const auto& t = a.tail_rotor();
   m.tail_rotor = {t.radius_m(),
                   t.blade_count(),
@@ -106,6 +127,14 @@ LoadedAircraft Convert(config::LoadedDocument doc, const std::string& path) {
              p.accessory_power_kw() * 1e3, p.power_available_per_engine_kw() * 1e3};
   m.power.intake_momentum_drag = p.intake_momentum_drag();
   m.power.intake_mass_flow_per_engine_kg_per_s = p.intake_mass_flow_per_engine_kg_per_s();
+  if (p.intake_momentum_drag() && !(p.intake_mass_flow_per_engine_kg_per_s() > 0.0)) {
+    out.diagnostics.push_back({config::Diagnostic::Severity::kError,
+                               {path, 1, 1},
+                               "power_budget.intake_mass_flow_per_engine_kg_per_s",
+                               "value " + std::to_string(p.intake_mass_flow_per_engine_kg_per_s()) +
+                                   " violates: > 0 when intake_momentum_drag is true"});
+    return out;
+  }
   m.delta_drag_area_m2 = a.drag_area_calibration().delta_drag_area_m2();
   m.operating_mass_kg = a.operating_mass_kg();
   m.max_takeoff_mass_kg = a.max_takeoff_mass_kg();

@@ -20,13 +20,16 @@
 // blades are neglected in the hub force (they cancel to first order for Nb >= 3).
 // Inflow (positive down through the disc):
 //   - uniform: Glauert, CT = 2 λi sqrt(μ² + λ²), λ = λi - μz (Glauert 1926);
-//   - Drees / Coleman: annular momentum dCT = 4 λi(r) sqrt(μ² + λ(r)²) r dr on the
-//     azimuth-averaged blade thrust of each annulus (blade-element momentum theory, Leishman,
-//     Principles of Helicopter Aerodynamics §3.2 extended with the Glauert mass flow), times the
-//     skew gradient (1 + kx r cos ψ + ky r sin ψ): Drees (1949) kx = 4/3 (1 - cos χ - 1.8 μ²) /
-//     sin χ, ky = -2μ; Coleman et al. (1945) kx = tan(χ/2), ky = 0; χ = atan(μ / λ) the wake skew
-//     angle. The gradient is applied along the shaft x axis (the free stream in trimmed
-//     coordinated flight, where the hub sideslip is negligible).
+//   - skewed: annular momentum dCT = 4 λi(r) sqrt(μ² + λ(r)²) r dr on the azimuth-averaged
+//     blade thrust of each annulus (blade-element momentum theory, Leishman, Principles of
+//     Helicopter Aerodynamics §3.2 extended with the Glauert mass flow), times the skew gradient
+//     (1 + kx r cos ψ + ky r sin ψ), the law an input of the aircraft (MainRotorModel::
+//     skew_gradient): Drees (1949) kx = 4/3 (1 - cos χ - 1.8 μ²) / sin χ, ky = -2μ; Coleman,
+//     Feingold & Stempin (1945) kx = tan(χ/2), ky = 0; Pitt & Peters (1981, Vertica 5, steady
+//     part of their dynamic-inflow model, from the Mangler–Squire actuator-disc pressure field)
+//     kx = (15π/32) tan(χ/2), ky = 0 (as compared in Chen, NASA TM-102219, 1989); χ = atan(μ / λ)
+//     the wake skew angle. The gradient is applied along the shaft x axis (the free stream in
+//     trimmed coordinated flight, where the hub sideslip is negligible).
 // Ground effect: Cheeseman & Bennett (1955), induced velocity scaled by
 //   kG = 1 - (R / 4z)² / (1 + (μ / λi)²), z the hub height above the ground.
 // Inner solution (β0, β1c, β1s and one λi per annulus, or the single uniform λi): Newton with the
@@ -457,13 +460,21 @@ MainRotorOutput EvaluateMainRotor(const MainRotorModel& rotor, const MainRotorIn
     const double lam_total = lam_mean - c.mu_z;
     chi = std::atan2(mu, std::abs(lam_total));
     if (!uniform) {
-      if (options.inflow == InflowModel::kDrees) {
-        const double s = std::sin(chi);
-        kx = s > 1e-9 ? (4.0 / 3.0) * (1.0 - std::cos(chi) - 1.8 * mu * mu) / s : 0.0;
-        ky = -2.0 * mu;
-      } else {
-        kx = std::tan(0.5 * chi);
-        ky = 0.0;
+      switch (rotor.skew_gradient) {
+        case SkewGradient::kDrees: {
+          const double s = std::sin(chi);
+          kx = s > 1e-9 ? (4.0 / 3.0) * (1.0 - std::cos(chi) - 1.8 * mu * mu) / s : 0.0;
+          ky = -2.0 * mu;
+          break;
+        }
+        case SkewGradient::kColeman:
+          kx = std::tan(0.5 * chi);
+          ky = 0.0;
+          break;
+        case SkewGradient::kPittPeters:
+          kx = (15.0 * kPi / 32.0) * std::tan(0.5 * chi);
+          ky = 0.0;
+          break;
       }
     }
     kg = 1.0;

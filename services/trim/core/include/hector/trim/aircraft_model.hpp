@@ -18,6 +18,14 @@
 
 namespace hector::trim {
 
+/// Longitudinal (kx) and lateral (ky) skew gradient of the "skewed" inflow, λi(r, ψ) = λi(r)
+/// (1 + kx r cos ψ + ky r sin ψ), χ the wake skew angle atan(μ / |λ|) (rotor.cpp):
+enum class SkewGradient {
+  kDrees,       // Drees (1949): kx = 4/3 (1 - cos χ - 1.8 μ²) / sin χ, ky = -2 μ
+  kColeman,     // Coleman, Feingold & Stempin (1945): kx = tan(χ/2), ky = 0
+  kPittPeters,  // Pitt & Peters (1981), steady: kx = (15π/32) tan(χ/2), ky = 0
+};
+
 struct MainRotorModel {
   int blade_count = 4;
   double radius_m = 0.0;
@@ -40,6 +48,9 @@ struct MainRotorModel {
   double drag_rise_exponent = 4.0;
   bool clockwise_seen_from_above = false;
   double stall_angle_rad = 0.2443;  // linear lift to here, then to zero at 90 deg
+  // Skew-gradient law of the skewed inflow (aircraft document main_rotor.inflow.skew_gradient;
+  // DREES when absent).
+  SkewGradient skew_gradient = SkewGradient::kDrees;
 };
 
 struct TailRotorModel {

@@ -16,13 +16,15 @@ namespace hector::trim {
 
 enum class InflowModel {
   kUniform,  // Glauert momentum, uniform over the disc
-  kDrees,    // annular momentum (radial distribution) + Drees (1949) longitudinal/lateral skew
-  kColeman,  // annular momentum + Coleman, Feingold & Stempin (1945) kx = tan(χ/2)
+  // Annular momentum (radial distribution) times the skew gradient of the aircraft's
+  // MainRotorModel::skew_gradient (Drees, Coleman or Pitt–Peters; an input of the aircraft
+  // document, main_rotor.inflow.skew_gradient).
+  kSkewed,
 };
 
 /// Rotor-model switches (defaults: the full model).
 struct RotorOptions {
-  InflowModel inflow = InflowModel::kDrees;
+  InflowModel inflow = InflowModel::kSkewed;
   bool tip_loss = true;         // Prandtl/Johnson: no lift outboard of B = 1 - sqrt(2 CT)/Nb
   bool compressibility = true;  // Lock drag rise above M_dd
   bool ground_effect = true;    // Cheeseman & Bennett (1955)
