@@ -15,7 +15,8 @@ inline constexpr int kExitTimeout = 3;     // nothing answered within --timeout
 /// Each command registers its subcommand and sets `run` when selected.
 void AddValidateCommand(CLI::App& app, std::function<int()>& run);
 void AddMissionCommand(CLI::App& app, std::function<int()>& run);
-void AddEquilibriumCommand(CLI::App& app, std::function<int()>& run);
+void AddEquilibriumCommand(CLI::App& app, const dds::CommonFlags& flags,
+                           std::function<int()>& run);
 void AddEmissionsCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
 void AddFocaCommand(CLI::App& app, std::function<int()>& run);
 void AddTrimCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);

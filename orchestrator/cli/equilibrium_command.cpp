@@ -1,23 +1,48 @@
 // `hector equilibrium --problem hp|tp --fuel NAME --phi X --t-in-K T [--t-K T] --p-atm P
-// [--species LIST] [--json] [--in-process]`: chemical equilibrium of a fuel with the dry air of the
-// reference composition (both entering at --t-in-K), from the emissions core. The emissions
-// service does not serve equilibrium yet, so only --in-process runs; no DDS participant is made.
+// [--species LIST] [--thermo FILE] [--json] [--in-process]`: chemical equilibrium of a fuel with
+// the dry air of the reference composition (both entering at --t-in-K). Through the emissions
+// service (hector/v1/equilibrium/request; the thermo data travel as a document of kind "thermo"
+// that this process holds and the service fetches by hash) or, with --in-process, in this process
+// without any DDS participant. Both paths build the same v1::EquilibriumRequest and run the same
+// SolveEquilibriumBatch, so the numbers are identical.
+#include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "commands.hpp"
+#include "emissions_msgsPubSubTypes.h"
+#include "equilibrium_wire.hpp"
+#include "hector/common/identity.hpp"
 #include "hector/common/paths.hpp"
+#include "hector/dds/model_store.hpp"
+#include "hector/dds/request_client.hpp"
 #include "hector/emissions/equilibrium.hpp"
 #include "hector/emissions/nasa9.hpp"
-#include "hector/emissions/reactants.hpp"
 
 namespace hector::cli {
 
 namespace {
+
+struct EquilibriumArgs {
+  std::string problem;
+  std::string fuel;
+  double phi = 0.0;
+  double t_in_K = 0.0;
+  double t_K = 0.0;
+  double p_atm = 0.0;
+  std::string species;
+  std::string thermo;
+  bool json = false;
+  bool in_process = false;
+  double timeout_s = 30.0;
+};
 
 // Splits a comma-separated species list. CEA names may contain commas ("HCHO,formaldehy"), so
 // a token joined with the next one is kept together when the joined name is a species of `db`.
@@ -45,21 +70,127 @@ std::vector<std::string> SplitSpecies(const std::string& s, const emissions::The
   return out;
 }
 
+int Print(const EquilibriumArgs& args, const v1::EquilibriumReply& reply) {
+  if (reply.points().empty()) {
+    std::fprintf(stderr, "hector equilibrium: %s\n", reply.status().message().c_str());
+    return kExitInvalid;
+  }
+  const auto& p = reply.points()[0];
+  if (p.status().code() != v1::kOk) {
+    std::fprintf(stderr, "hector equilibrium: %s\n", p.status().message().c_str());
+    if (p.status().code() == v1::kBadRequest) return kExitInvalid;
+  }
+  if (args.json) {
+    nlohmann::json j;
+    j["T_K"] = p.T_K();
+    j["X"] = nlohmann::json::object();
+    for (std::size_t k = 0; k < p.X().size() && k < p.species().size(); ++k) {
+      j["X"][p.species()[k]] = p.X()[k];
+    }
+    j["converged"] = p.converged();
+    j["iterations"] = p.iterations();
+    std::printf("%s\n", j.dump(2).c_str());
+  } else {
+    std::printf("%s equilibrium, %s/dry air, phi %.4f (FAR %.6f), reactants %.2f K, %.4g atm\n",
+                args.problem == "tp" ? "TP" : "HP", args.fuel.c_str(), args.phi, p.far(),
+                args.t_in_K, args.p_atm);
+    const auto& s = p.summary();
+    std::printf("%s after %u iterations (residual %.3g)%s%s\n",
+                p.converged() ? "converged" : "NOT converged", p.iterations(), s.final_residual(),
+                s.message().empty() ? "" : ": ", s.message().c_str());
+    std::printf("T_K %.4f\n", p.T_K());
+    for (std::size_t k = 0; k < p.X().size() && k < p.species().size(); ++k) {
+      std::printf("  %-8s %.9e\n", p.species()[k].c_str(), p.X()[k]);
+    }
+  }
+  return p.converged() ? kExitOk : kExitInvalid;
+}
+
+int Run(const EquilibriumArgs& args, const dds::CommonFlags& flags) {
+  using namespace hector::emissions;
+  const std::string thermo_path =
+      args.thermo.empty() ? (ShareDir() / "data" / "thermo" / "nasa9_cea_subset.inp").string()
+                          : args.thermo;
+  std::ifstream in(thermo_path, std::ios::binary);
+  if (!in) {
+    std::fprintf(stderr, "hector equilibrium: cannot read thermo data %s\n", thermo_path.c_str());
+    return kExitUsage;
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  std::optional<ThermoDatabase> db;
+  try {
+    db.emplace(ThermoDatabase::Parse(text.str(), thermo_path));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hector equilibrium: %s\n", e.what());
+    return kExitInvalid;
+  }
+  v1::EquilibriumRequest request;
+  v1::EquilibriumPointRequest point;
+  point.problem(args.problem == "tp" ? v1::kProblemTP : v1::kProblemHP);
+  point.fuel(args.fuel);
+  point.phi(args.phi);
+  point.t_in_K(args.t_in_K);
+  point.t_K(args.problem == "tp" ? args.t_K : 0.0);
+  point.p_atm(args.p_atm);
+  if (!args.species.empty()) {
+    const auto species = SplitSpecies(args.species, *db);
+    if (species.size() > v1::kMaxSpecies) {
+      std::fprintf(stderr, "hector equilibrium: --species names %zu species (at most %u)\n",
+                   species.size(), static_cast<unsigned>(v1::kMaxSpecies));
+      return kExitUsage;
+    }
+    try {
+      EquilibriumSolver check(*db, species);  // unknown, condensed or repeated names: usage
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "hector equilibrium: --species: %s\n", e.what());
+      return kExitUsage;
+    }
+    point.species().assign(species.begin(), species.end());
+  }
+  request.points().push_back(point);
+  if (args.in_process) {
+    v1::EquilibriumReply reply;
+    reply.status(dds::ToWire(SolveEquilibriumBatch(*db, request, reply)));
+    return Print(args, reply);
+  }
+  // Through the service: this process holds the thermo text; the service fetches it by hash.
+  dds::Participant participant(dds::ToParticipantOptions(flags, "cli", MakeInstanceId("cli", "")));
+  dds::WorkQueue queue;
+  dds::ModelHolder holder(participant, queue, participant.options().instance_id);
+  request.thermo(holder.Add("thermo", std::filesystem::path(thermo_path).filename().string(),
+                            text.str()));
+  dds::ClientOptions o;
+  o.role = "emissions";
+  o.request_topic = dds::topics::kEquilibriumRequest;
+  o.reply_topic = dds::topics::kEquilibriumReply;
+  o.timeout = std::chrono::milliseconds(static_cast<long>(args.timeout_s * 1000.0));
+  o.max_attempts = 2;
+  dds::RequestClient<v1::EquilibriumRequest, v1::EquilibriumRequestPubSubType,
+                     v1::EquilibriumReply, v1::EquilibriumReplyPubSubType>
+      client(participant, o);
+  if (!client.WaitForReplicas(1, std::chrono::seconds(5))) {
+    std::fprintf(stderr,
+                 "hector equilibrium: no emissions service ready in namespace '%s' on domain %d "
+                 "within 5 s (start hector-emissions, or use --in-process)\n",
+                 flags.namespace_name.c_str(), flags.domain_id);
+    queue.Stop();
+    return kExitTimeout;
+  }
+  auto result = client.Submit(request).get();
+  queue.Stop();
+  if (!result.reply) {
+    std::fprintf(stderr, "hector equilibrium: %s\n", result.status.message.c_str());
+    return result.status.code == StatusCode::kTimeout ? kExitTimeout : kExitInvalid;
+  }
+  return Print(args, *result.reply);
+}
+
 }  // namespace
 
-void AddEquilibriumCommand(CLI::App& app, std::function<int()>& run) {
-  struct Args {
-    std::string problem;
-    std::string fuel;
-    double phi = 0.0;
-    double t_in_K = 0.0;
-    double t_K = 0.0;
-    double p_atm = 0.0;
-    std::string species;
-    bool json = false;
-    bool in_process = false;
-  };
-  auto args = std::make_shared<Args>();
+void AddEquilibriumCommand(CLI::App& app, const dds::CommonFlags& flags,
+                           std::function<int()>& run) {
+  auto args = std::make_shared<EquilibriumArgs>();
   auto* cmd = app.add_subcommand(
       "equilibrium",
       "chemical equilibrium (Gordon & McBride) of a fuel with dry air, HP or TP problem");
@@ -80,12 +211,15 @@ void AddEquilibriumCommand(CLI::App& app, std::function<int()>& run) {
   cmd->add_option(
       "--species", args->species,
       "comma-separated product species, or \"all\" (default: the 18 of methodology §4.1)");
+  cmd->add_option("--thermo", args->thermo,
+                  "NASA-9 thermo.inp data (default: the shipped CEA subset, data/thermo)");
+  cmd->add_option("--timeout", args->timeout_s, "reply timeout through the service, s")
+      ->capture_default_str();
   cmd->add_flag("--json", args->json, "print T_K, X, converged, iterations as JSON on stdout");
   cmd->add_flag("--in-process", args->in_process,
                 "solve in this process with the emissions core (no service, no DDS)");
-  cmd->callback([&run, args, t_opt] {
-    run = [args, t_opt]() -> int {
-      using namespace hector::emissions;
+  cmd->callback([&run, &flags, args, t_opt] {
+    run = [&flags, args, t_opt]() -> int {
       const bool tp = args->problem == "tp";
       if (tp && t_opt->count() == 0) {
         std::fprintf(stderr, "hector equilibrium: --problem tp needs --t-K\n");
@@ -95,48 +229,7 @@ void AddEquilibriumCommand(CLI::App& app, std::function<int()>& run) {
         std::fprintf(stderr, "hector equilibrium: --t-K applies to --problem tp only\n");
         return kExitUsage;
       }
-      if (!args->in_process) {
-        std::fprintf(stderr,
-                     "hector equilibrium: the emissions service does not serve equilibrium yet; "
-                     "run with --in-process\n");
-        return kExitUsage;
-      }
-      const auto db = ThermoDatabase::Load(ShareDir() / "data" / "thermo" / "nasa9_cea_subset.inp");
-      const auto species =
-          args->species.empty() ? DefaultProducts18() : SplitSpecies(args->species, db);
-      EquilibriumSolver solver(db, species);
-      const auto fa = MakeFuelAir(db, args->fuel, args->phi, args->t_in_K, args->t_in_K);
-      EquilibriumProblem p;
-      p.kind = tp ? EquilibriumProblemKind::kTP : EquilibriumProblemKind::kHP;
-      p.pressure_Pa = args->p_atm * kAtmosphere_Pa;
-      p.temperature_K = tp ? args->t_K : 0.0;
-      p.enthalpy_J_per_kg = fa.mixture.Enthalpy_J_per_kg();
-      p.element_mol_per_kg = fa.mixture.ElementVector(solver);
-      EquilibriumState st;
-      const auto summary = solver.Solve(p, EquilibriumOptions{}, nullptr, &st);
-      const auto x = st.MoleFractions();
-      if (!summary.converged()) {
-        std::fprintf(stderr, "hector equilibrium: %s\n", summary.BriefReport().c_str());
-      }
-      if (args->json) {
-        nlohmann::json j;
-        j["T_K"] = st.temperature_K;
-        j["X"] = nlohmann::json::object();
-        for (std::size_t k = 0; k < x.size(); ++k) j["X"][solver.species()[k]] = x[k];
-        j["converged"] = summary.converged();
-        j["iterations"] = summary.iterations;
-        std::printf("%s\n", j.dump(2).c_str());
-      } else {
-        std::printf("%s equilibrium, %s/dry air, phi %.4f (FAR %.6f), reactants %.2f K, %.4g atm\n",
-                    tp ? "TP" : "HP", args->fuel.c_str(), args->phi, fa.far, args->t_in_K,
-                    args->p_atm);
-        std::printf("%s\n", summary.BriefReport().c_str());
-        std::printf("T_K %.4f\n", st.temperature_K);
-        for (std::size_t k = 0; k < x.size(); ++k) {
-          std::printf("  %-8s %.9e\n", solver.species()[k].c_str(), x[k]);
-        }
-      }
-      return summary.converged() ? kExitOk : kExitInvalid;
+      return Run(*args, flags);
     };
   });
 }

@@ -17,7 +17,7 @@ int Main(int argc, char** argv) {
   std::function<int()> run;
   cli::AddValidateCommand(app, run);
   cli::AddMissionCommand(app, run);
-  cli::AddEquilibriumCommand(app, run);
+  cli::AddEquilibriumCommand(app, flags, run);
   cli::AddEmissionsCommand(app, flags, run);
   cli::AddTrimCommand(app, flags, run);
   cli::AddEngineCommand(app, flags, run);

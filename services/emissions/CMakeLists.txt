@@ -11,7 +11,7 @@ foreach(f nasa9_cea_subset.inp LICENSE-NASA-CEA.txt NOTICE-NASA-CEA.txt)
   configure_file(${PROJECT_SOURCE_DIR}/data/thermo/${f} ${HECTOR_SHARE_DIR}/data/thermo/${f} COPYONLY)
 endforeach()
 
-add_library(hector_emissions_node STATIC node/emissions_wire.cpp)
+add_library(hector_emissions_node STATIC node/emissions_wire.cpp node/equilibrium_wire.cpp)
 target_include_directories(hector_emissions_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/node)
 target_link_libraries(hector_emissions_node PUBLIC hector_emissions_core hector_dds)
 hector_target_warnings(hector_emissions_node)

@@ -1,5 +1,6 @@
-// `hector equilibrium`: the JSON contract (T_K, X, converged, iterations), the in-process run
-// against a NASA CEA reference state, and the refusal without --in-process (no service yet).
+// `hector equilibrium --in-process`: the JSON contract (T_K, X, converged, iterations), the run
+// against a NASA CEA reference state, species lists and bad inputs. The path through the
+// emissions service is tested in emissions_service_test (integration, DDS).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -48,14 +49,6 @@ TEST(CliEquilibrium, SpeciesAllAndNamesWithCommas) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   j = nlohmann::json::parse(r.out);
   EXPECT_TRUE(j["X"].contains("HCHO,formaldehy")) << r.out;
-}
-
-TEST(CliEquilibrium, WithoutInProcessSaysTheServiceDoesNotServeIt) {
-  auto r = RunCommand({BinPath("hector"), "equilibrium", "--problem", "hp", "--fuel", "Jet-A(L)",
-                       "--phi", "0.9", "--t-in-K", "500", "--p-atm", "7", "--json"});
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_TRUE(r.out.empty()) << r.out;
-  EXPECT_NE(r.err.find("does not serve equilibrium yet"), std::string::npos) << r.err;
 }
 
 TEST(CliEquilibrium, BadInputs) {

@@ -1,16 +1,21 @@
 // hector-emissions over loopback DDS: the service fetches the resolved combustor model by hash and
 // returns exactly the numbers of `hector emissions --in-process`; bad points, unknown models and
 // requests without a model are answered with a status and the service keeps serving; a warm start
-// from a reply converges again.
+// from a reply converges again. The same service answers hector/v1/equilibrium/request: `hector
+// equilibrium` through it prints exactly what --in-process prints, and bad points, wrong or unknown
+// thermo references are answered with a status.
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "emissions_msgsPubSubTypes.h"
 #include "hector/dds/model_store.hpp"
 #include "hector/dds/request_client.hpp"
 #include "hector/emissions/combustor_loader.hpp"
+#include "hector/common/sha256.hpp"
 #include "process.hpp"
 
 namespace hector::test {
@@ -139,6 +144,163 @@ TEST(EmissionsService, BadPointsAndUnknownModelsAreAnsweredWithAStatus) {
   EXPECT_LT(w.reply->points()[0].iterations(), r.reply->points()[0].iterations());
   EXPECT_NEAR(w.reply->points()[0].ei_nox_g_per_kg() / r.reply->points()[0].ei_nox_g_per_kg(), 1.0,
               1e-5);
+  EXPECT_TRUE(service.running());
+  queue.Stop();
+}
+
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::vector<std::string> EquilibriumCli(const std::string& ns, std::vector<std::string> args) {
+  std::vector<std::string> cli = {BinPath("hector"), "equilibrium"};
+  cli.insert(cli.end(), args.begin(), args.end());
+  for (const std::string& a : {std::string("--domain-id"), std::to_string(TestDomain()),
+                               std::string("--namespace"), ns}) {
+    cli.push_back(a);
+  }
+  return cli;
+}
+
+TEST(EquilibriumService, CliThroughTheServiceEqualsInProcessBitForBit) {
+  auto ns = UniqueNamespace("equilibrium");
+  auto dir = MakeTempDir();
+  SpawnOptions so;
+  so.stderr_path = dir + "/emissions.log";
+  auto service = ChildProcess::Spawn(
+      {BinPath("hector-emissions"), "--domain-id", std::to_string(TestDomain()), "--namespace", ns},
+      so);
+  const std::vector<std::vector<std::string>> cases = {
+      {"--problem", "hp", "--fuel", "Jet-A(L)", "--phi", "0.9", "--t-in-K", "500", "--p-atm", "7",
+       "--json"},
+      {"--problem", "tp", "--fuel", "Jet-A(g)", "--phi", "1.0", "--t-in-K", "300", "--t-K", "2000",
+       "--p-atm", "1", "--species", "N2,O2,Ar,CO2,H2O,CO,H2,OH,H,O,NO,NO2,N2O,N"},
+  };
+  for (const auto& c : cases) {
+    auto cli = EquilibriumCli(ns, c);
+    auto via_service = RunCommand(cli, 60s);
+    ASSERT_EQ(via_service.exit_code, 0) << via_service.err;
+    cli.push_back("--in-process");
+    auto in_process = RunCommand(cli, 60s);
+    ASSERT_EQ(in_process.exit_code, 0) << in_process.err;
+    EXPECT_EQ(via_service.out, in_process.out);
+  }
+  auto j = nlohmann::json::parse(RunCommand(EquilibriumCli(ns, cases[0]), 60s).out);
+  EXPECT_EQ(j.size(), 4u);  // T_K, X, converged, iterations
+  EXPECT_TRUE(j["converged"].get<bool>());
+  EXPECT_EQ(j["X"].size(), 18u);
+  EXPECT_GT(j["T_K"].get<double>(), 2000.0);
+  service.Signal(SIGTERM);
+  auto code = service.WaitFor(5s);
+  ASSERT_TRUE(code.has_value());
+  EXPECT_EQ(*code, 0);
+}
+
+TEST(EquilibriumService, WithoutAServiceTheCliTimesOutNamingTheNamespace) {
+  auto ns = UniqueNamespace("equilibriumnone");
+  auto r = RunCommand(EquilibriumCli(ns, {"--problem", "hp", "--fuel", "Jet-A(L)", "--phi", "0.9",
+                                          "--t-in-K", "500", "--p-atm", "7"}),
+                      60s);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NE(r.err.find("no emissions service ready in namespace '" + ns + "'"), std::string::npos)
+      << r.err;
+}
+
+TEST(EquilibriumService, BadPointsAndThermoReferencesAreAnsweredWithAStatus) {
+  auto ns = UniqueNamespace("equilibriumbad");
+  auto dir = MakeTempDir();
+  SpawnOptions so;
+  so.stderr_path = dir + "/emissions.log";
+  auto service = ChildProcess::Spawn(
+      {BinPath("hector-emissions"), "--domain-id", std::to_string(TestDomain()), "--namespace", ns},
+      so);
+  dds::ParticipantOptions po;
+  po.domain_id = TestDomain();
+  po.namespace_name = ns;
+  po.role = "cli";
+  po.instance_id = "equilibrium-test-" + std::to_string(getpid());
+  dds::Participant participant(po);
+  dds::WorkQueue queue;
+  dds::ModelHolder holder(participant, queue, po.instance_id);
+  const std::string text = ReadFile(SourcePath("data/thermo/nasa9_cea_subset.inp"));
+  auto ref = holder.Add("thermo", "nasa9_cea_subset.inp", text);
+  EXPECT_EQ(ref.sha256(), Sha256Hex(text));
+  dds::ClientOptions o;
+  o.role = "emissions";
+  o.request_topic = dds::topics::kEquilibriumRequest;
+  o.reply_topic = dds::topics::kEquilibriumReply;
+  o.timeout = 20s;
+  dds::RequestClient<v1::EquilibriumRequest, v1::EquilibriumRequestPubSubType,
+                     v1::EquilibriumReply, v1::EquilibriumReplyPubSubType>
+      client(participant, o);
+  ASSERT_TRUE(client.WaitForReplicas(1, 10s));
+
+  v1::EquilibriumRequest req;
+  req.thermo(ref);
+  v1::EquilibriumPointRequest good;
+  good.problem(v1::kProblemHP);
+  good.fuel("Jet-A(L)");
+  good.phi(0.6);
+  good.t_in_K(500.0);
+  good.p_atm(7.0);
+  auto bad_phi = good;
+  bad_phi.phi(-1.0);
+  auto bad_fuel = good;
+  bad_fuel.fuel("Unobtainium");
+  auto tp_without_t = good;
+  tp_without_t.problem(v1::kProblemTP);
+  auto bad_species = good;
+  bad_species.species({"N2", "Xe"});
+  req.points() = {good, bad_phi, bad_fuel, tp_without_t, bad_species};
+  auto r = client.Submit(req).get();
+  ASSERT_TRUE(r.reply.has_value()) << r.status.message;
+  ASSERT_EQ(r.reply->points().size(), 5u);
+  const auto& ok = r.reply->points()[0];
+  EXPECT_EQ(ok.status().code(), v1::kOk) << ok.status().message();
+  EXPECT_TRUE(ok.converged());
+  EXPECT_EQ(ok.species().size(), 18u);
+  EXPECT_EQ(ok.X().size(), 18u);
+  for (std::size_t i = 1; i < 5; ++i) {
+    EXPECT_EQ(r.reply->points()[i].status().code(), v1::kBadRequest)
+        << i << ": " << r.reply->points()[i].status().message();
+    EXPECT_FALSE(r.reply->points()[i].converged());
+  }
+  EXPECT_NE(r.reply->points()[1].status().message().find("phi"), std::string::npos);
+  EXPECT_NE(r.reply->points()[2].status().message().find("Unobtainium"), std::string::npos);
+  EXPECT_NE(r.reply->points()[3].status().message().find("t_K"), std::string::npos);
+  EXPECT_NE(r.reply->points()[4].status().message().find("Xe"), std::string::npos);
+  EXPECT_EQ(r.status.code, StatusCode::kBadRequest) << r.status.message;
+  EXPECT_NE(r.status.message.find("4 of 5"), std::string::npos) << r.status.message;
+
+  auto unknown = req;
+  unknown.thermo().sha256(std::string(64, 'a'));
+  EXPECT_EQ(client.Submit(unknown).get().status.code, StatusCode::kUnknownModel);
+  auto wrong_kind = req;
+  wrong_kind.thermo().kind("combustor");
+  EXPECT_EQ(client.Submit(wrong_kind).get().status.code, StatusCode::kBadRequest);
+  auto none = req;
+  none.thermo(v1::ModelRef());
+  EXPECT_EQ(client.Submit(none).get().status.code, StatusCode::kBadRequest);
+
+  // Still serving; a warm start from the answer at a nearby state converges in fewer iterations
+  // to the state the cold start reaches.
+  auto near_cold = req;
+  near_cold.points() = {good};
+  near_cold.points()[0].phi(0.62);
+  auto c = client.Submit(near_cold).get();
+  ASSERT_EQ(c.status.code, StatusCode::kOk) << c.status.message;
+  auto near_warm = near_cold;
+  near_warm.points()[0].warm_start(ok.warm_start());
+  auto w = client.Submit(near_warm).get();
+  ASSERT_EQ(w.status.code, StatusCode::kOk) << w.status.message;
+  EXPECT_LT(w.reply->points()[0].iterations(), c.reply->points()[0].iterations());
+  // Both stop at the CEA convergence test (|Dln T| < 1e-4 in the last step): microkelvin apart.
+  EXPECT_NEAR(w.reply->points()[0].T_K(), c.reply->points()[0].T_K(), 1e-3);
   EXPECT_TRUE(service.running());
   queue.Stop();
 }

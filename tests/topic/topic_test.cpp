@@ -114,6 +114,8 @@ TEST(Topic, ListShowsTheV1TopicsOfTheServicesWithTheirTypes) {
       {"hector/v1/engine/reply", "hector::v1::EngineReply"},
       {"hector/v1/emissions/request", "hector::v1::EmissionsRequest"},
       {"hector/v1/emissions/reply", "hector::v1::EmissionsReply"},
+      {"hector/v1/equilibrium/request", "hector::v1::EquilibriumRequest"},
+      {"hector/v1/equilibrium/reply", "hector::v1::EquilibriumReply"},
       {"hector/v1/orchestrator/command", "hector::v1::OrchestratorCommand"},
       {"hector/v1/orchestrator/command_reply", "hector::v1::OrchestratorCommandReply"},
   };

@@ -47,7 +47,9 @@ const std::map<std::string, Keys> kTopLevelKeys = {
     {"hector::v1::EngineReply", {"header", "status", "points"}},
     {"hector::v1::EmissionsRequest", {"header", "combustor", "calibration", "options", "points"}},
     {"hector::v1::EmissionsReply", {"header", "status", "points"}},
-    {"hector::v1::OrchestratorCommand", {"header", "verb", "run", "bundle"}},
+    {"hector::v1::EquilibriumRequest", {"header", "thermo", "options", "points"}},
+    {"hector::v1::EquilibriumReply", {"header", "status", "points"}},
+    {"hector::v1::OrchestratorCommand", {"header", "verb", "run", "chunk_index", "bundle"}},
     {"hector::v1::OrchestratorCommandReply",
      {"header", "status", "run", "state", "chunk_index", "chunk_count", "result_sha256", "chunk"}},
     {"hector::v1::NodeStatus",
@@ -195,6 +197,36 @@ const std::map<std::string, std::function<void(void*)>> kFill = {
        r.ei_nox_g_per_kg(8.5);
        r.zones({z, z});
        r.summary(Summary());
+       s.points({r});
+     }},
+    {"hector::v1::EquilibriumRequest",
+     [](void* p) {
+       auto& s = *static_cast<v1::EquilibriumRequest*>(p);
+       s.header(Header());
+       s.thermo(Model("thermo"));
+       s.options(Options());
+       v1::EquilibriumPointRequest pt;
+       pt.problem(v1::kProblemTP);
+       pt.fuel("Jet-A(L)");
+       pt.phi(0.9);
+       pt.t_in_K(500.0);
+       pt.t_K(2000.0);
+       pt.p_atm(7.0);
+       pt.species({"N2", "NO"});
+       s.points({pt});
+     }},
+    {"hector::v1::EquilibriumReply",
+     [](void* p) {
+       auto& s = *static_cast<v1::EquilibriumReply*>(p);
+       s.header(Reply());
+       s.status(St(v1::kOk, ""));
+       v1::EquilibriumPointResult r;
+       r.status(St(v1::kNoConvergence, "no convergence in 200 iterations"));
+       r.T_K(2100.0);
+       r.species({"N2", "NO"});
+       r.X({0.99, 0.01});
+       r.summary(Summary());
+       r.warm_start({2100.0, 3.5, -10.0});
        s.points({r});
      }},
     {"hector::v1::OrchestratorCommand",
@@ -364,6 +396,15 @@ TEST(TopicTypeRegistry, NestedStructsSequencesAndEnumsPrintByName) {
   EXPECT_EQ(KeysOf(emissions["points"][0]["zones"][1]),
             (Keys{"name", "T_K", "phi", "residence_time_s"}));
   EXPECT_EQ(emissions["points"][0]["status"]["code"], "kInfeasible");
+
+  auto eq_req = Filled("hector::v1::EquilibriumRequest");
+  EXPECT_EQ(KeysOf(eq_req["points"][0]),
+            (Keys{"problem", "fuel", "phi", "t_in_K", "t_K", "p_atm", "species", "warm_start"}));
+  EXPECT_EQ(eq_req["points"][0]["problem"], "kProblemTP");
+  auto eq = Filled("hector::v1::EquilibriumReply");
+  EXPECT_EQ(KeysOf(eq["points"][0]), (Keys{"status", "T_K", "far", "species", "X", "converged",
+                                           "iterations", "summary", "warm_start"}));
+  EXPECT_EQ(eq["points"][0]["species"][1], "NO");
 
   auto command = Filled("hector::v1::OrchestratorCommand");
   EXPECT_EQ(command["verb"], "kCommandSubmit");

@@ -50,6 +50,11 @@ Json J(const v1::EmissionsRequest& s);
 Json J(const v1::ZoneResult& s);
 Json J(const v1::EmissionsPointResult& s);
 Json J(const v1::EmissionsReply& s);
+Json J(v1::EquilibriumProblem v);
+Json J(const v1::EquilibriumPointRequest& s);
+Json J(const v1::EquilibriumRequest& s);
+Json J(const v1::EquilibriumPointResult& s);
+Json J(const v1::EquilibriumReply& s);
 Json J(const v1::OrchestratorCommand& s);
 Json J(const v1::OrchestratorCommandReply& s);
 Json J(const v1::MissionProgress& s);
@@ -136,6 +141,14 @@ Json J(v1::CommandVerb v) {
   }
   return Unknown(static_cast<int>(v));
 }
+Json J(v1::EquilibriumProblem v) {
+  switch (v) {
+    HECTOR_ENUM_CASE(kProblemHP)
+    HECTOR_ENUM_CASE(kProblemTP)
+  }
+  return Unknown(static_cast<int>(v));
+}
+
 #undef HECTOR_ENUM_CASE
 
 // One line per IDL field, in IDL order.
@@ -382,11 +395,56 @@ Json J(const v1::EmissionsReply& s) {
   return j;
 }
 
+Json J(const v1::EquilibriumPointRequest& s) {
+  Json j = Json::object();
+  F(problem);
+  F(fuel);
+  F(phi);
+  F(t_in_K);
+  F(t_K);
+  F(p_atm);
+  F(species);
+  F(warm_start);
+  return j;
+}
+
+Json J(const v1::EquilibriumRequest& s) {
+  Json j = Json::object();
+  F(header);
+  F(thermo);
+  F(options);
+  F(points);
+  return j;
+}
+
+Json J(const v1::EquilibriumPointResult& s) {
+  Json j = Json::object();
+  F(status);
+  F(T_K);
+  F(far);
+  F(species);
+  F(X);
+  F(converged);
+  F(iterations);
+  F(summary);
+  F(warm_start);
+  return j;
+}
+
+Json J(const v1::EquilibriumReply& s) {
+  Json j = Json::object();
+  F(header);
+  F(status);
+  F(points);
+  return j;
+}
+
 Json J(const v1::OrchestratorCommand& s) {
   Json j = Json::object();
   F(header);
   F(verb);
   F(run);
+  F(chunk_index);
   F(bundle);
   return j;
 }
@@ -468,6 +526,8 @@ std::vector<TopicType> MakeRegistry() {
       Entry<v1::EngineReply, v1::EngineReplyPubSubType>(),
       Entry<v1::EmissionsRequest, v1::EmissionsRequestPubSubType>(),
       Entry<v1::EmissionsReply, v1::EmissionsReplyPubSubType>(),
+      Entry<v1::EquilibriumRequest, v1::EquilibriumRequestPubSubType>(),
+      Entry<v1::EquilibriumReply, v1::EquilibriumReplyPubSubType>(),
       Entry<v1::OrchestratorCommand, v1::OrchestratorCommandPubSubType>(),
       Entry<v1::OrchestratorCommandReply, v1::OrchestratorCommandReplyPubSubType>(),
       Entry<v1::NodeStatus, v1::NodeStatusPubSubType>(),

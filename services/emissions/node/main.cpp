@@ -3,6 +3,8 @@
 // (combustor + calibration + thermo text, hector.doc.ResolvedCombustor) by {kind, name, sha256};
 // a missing document is fetched by hash from the document holder and cached (LRU, ModelCache),
 // then parsed once per hash. An empty batch is a readiness ping (kOk).
+// It also serves hector/v1/equilibrium/request (chemical equilibrium of a fuel with dry air): the
+// thermo data travel the same way, as a document of kind "thermo" named by its hash.
 #include <map>
 #include <memory>
 #include <mutex>
@@ -10,6 +12,7 @@
 
 #include "emissions_msgsPubSubTypes.h"
 #include "emissions_wire.hpp"
+#include "equilibrium_wire.hpp"
 #include "hector/dds/model_store.hpp"
 #include "hector/dds/service_main.hpp"
 #include "hector/emissions/combustor_loader.hpp"
@@ -46,12 +49,51 @@ class CombustorCache {
   std::map<std::string, CombustorPtr> parsed_;
 };
 
+using ThermoPtr = std::shared_ptr<const emissions::ThermoDatabase>;
+
+/// Parsed thermo data by document hash.
+class ThermoCache {
+ public:
+  explicit ThermoCache(dds::Participant& participant) : documents_(participant) {}
+  std::variant<ThermoPtr, Status> Get(const v1::ModelRef& ref) {
+    if (ref.sha256().empty()) {
+      return Status{StatusCode::kBadRequest,
+                    "the request names no thermo data (ModelRef.sha256 is empty)"};
+    }
+    if (ref.kind() != "thermo") {
+      return Status{StatusCode::kBadRequest,
+                    "the thermo model reference has kind '" + ref.kind() + "' (expected 'thermo')"};
+    }
+    if (auto it = parsed_.find(ref.sha256()); it != parsed_.end()) return it->second;
+    auto got = documents_.Get(ref);
+    if (auto* s = std::get_if<Status>(&got)) return *s;
+    const auto& doc = *std::get<std::shared_ptr<const dds::ModelDocument>>(got);
+    try {
+      auto db = std::make_shared<const emissions::ThermoDatabase>(emissions::ThermoDatabase::Parse(
+          doc.text, ref.name() + "@" + ref.sha256().substr(0, 12)));
+      if (parsed_.size() >= 8) parsed_.erase(parsed_.begin());
+      parsed_[ref.sha256()] = db;
+      return db;
+    } catch (const std::exception& e) {
+      return Status{StatusCode::kBadRequest, std::string("thermo data do not parse: ") + e.what()};
+    }
+  }
+
+ private:
+  dds::ModelCache documents_;
+  std::map<std::string, ThermoPtr> parsed_;
+};
+
 int Main(int argc, char** argv) {
+  using EquilibriumServer =
+      dds::RequestServer<v1::EquilibriumRequest, v1::EquilibriumRequestPubSubType,
+                         v1::EquilibriumReply, v1::EquilibriumReplyPubSubType>;
   using Server = dds::RequestServer<v1::EmissionsRequest, v1::EmissionsRequestPubSubType,
                                     v1::EmissionsReply, v1::EmissionsReplyPubSubType>;
   dds::ServiceSpec spec;
   spec.role = "emissions";
-  spec.description = "hector emissions service (four-zone stirred-reactor chain, NOx kinetics)";
+  spec.description =
+      "hector emissions service (four-zone stirred-reactor chain, NOx kinetics; equilibrium)";
   spec.make_servers = [](dds::Participant& participant, dds::WorkQueue& queue,
                          const std::string& instance) {
     auto cache = std::make_shared<CombustorCache>(participant);
@@ -71,6 +113,20 @@ int Main(int argc, char** argv) {
             return *s;
           }
           return emissions::SolveEmissionsBatch(*std::get<CombustorPtr>(got), request, reply);
+        }));
+    auto thermo = std::make_shared<ThermoCache>(participant);
+    servers.push_back(std::make_unique<EquilibriumServer>(
+        participant, queue, dds::topics::kEquilibriumRequest, dds::topics::kEquilibriumReply,
+        instance,
+        [thermo](const v1::EquilibriumRequest& request, v1::EquilibriumReply& reply) -> Status {
+          if (request.points().empty()) return {StatusCode::kOk, "ready"};
+          auto got = thermo->Get(request.thermo());
+          if (auto* s = std::get_if<Status>(&got)) {
+            reply.points().resize(request.points().size());
+            for (auto& p : reply.points()) p.status(dds::ToWire(*s));
+            return *s;
+          }
+          return emissions::SolveEquilibriumBatch(*std::get<ThermoPtr>(got), request, reply);
         }));
     return servers;
   };

@@ -414,4 +414,40 @@ EquilibriumSummary EquilibriumSolver::Solve(const EquilibriumProblem& problem,
   return summary;
 }
 
+EquilibriumState StateFromPotentials(const EquilibriumSolver& solver, const double* w,
+                                     double pressure_Pa) {
+  EquilibriumState s;
+  const std::size_t ns = solver.species().size();
+  const std::size_t ne = solver.elements().size();
+  s.temperature_K = w[0];
+  s.pressure_Pa = pressure_Pa;
+  const double ln_n = w[1];
+  s.total_mol_per_kg = std::exp(ln_n);
+  s.element_potentials.assign(w + 2, w + 2 + ne);
+  s.ln_species.assign(ns, 0.0);
+  s.species_mol_per_kg.assign(ns, 0.0);
+  const double ln_p = std::log(pressure_Pa / kStandardPressure_Pa);
+  for (std::size_t j = 0; j < ns; ++j) {
+    const Species& sp = solver.species_data(j);
+    double sum = 0.0;
+    for (std::size_t i = 0; i < ne; ++i) sum += solver.Atoms(i, j) * s.element_potentials[i];
+    const double t = s.temperature_K;
+    double l = sum - (sp.HOverRT(t) - sp.SOverR(t)) - ln_p + ln_n;
+    l = std::min(l, ln_n);
+    s.ln_species[j] = l;
+    s.species_mol_per_kg[j] = std::exp(l);
+  }
+  return s;
+}
+
+std::vector<double> PackWarmStart(const EquilibriumState& s) {
+  std::vector<double> w;
+  if (s.empty() || !(s.total_mol_per_kg > 0.0)) return w;
+  w.reserve(2 + s.element_potentials.size());
+  w.push_back(s.temperature_K);
+  w.push_back(std::log(s.total_mol_per_kg));
+  for (double pi : s.element_potentials) w.push_back(pi);
+  return w;
+}
+
 }  // namespace hector::emissions

@@ -47,33 +47,6 @@ Stream MakeStream(const ReactantMixture& per_kg, const EquilibriumSolver& solver
   return s;
 }
 
-/// Equilibrium state reconstructed from {T, ln n, pi}: ln n_j = sum_i a_ij pi_i - g_j/RT
-/// - ln(P/P0) + ln n (the Gibbs condition), capped at n_j <= n.
-EquilibriumState StateFromPotentials(const EquilibriumSolver& solver, const double* w,
-                                     double pressure_Pa) {
-  EquilibriumState s;
-  const std::size_t ns = solver.species().size();
-  const std::size_t ne = solver.elements().size();
-  s.temperature_K = w[0];
-  s.pressure_Pa = pressure_Pa;
-  const double ln_n = w[1];
-  s.total_mol_per_kg = std::exp(ln_n);
-  s.element_potentials.assign(w + 2, w + 2 + ne);
-  s.ln_species.assign(ns, 0.0);
-  s.species_mol_per_kg.assign(ns, 0.0);
-  const double ln_p = std::log(pressure_Pa / kStandardPressure_Pa);
-  for (std::size_t j = 0; j < ns; ++j) {
-    const Species& sp = solver.species_data(j);
-    double sum = 0.0;
-    for (std::size_t i = 0; i < ne; ++i) sum += solver.Atoms(i, j) * s.element_potentials[i];
-    const double t = s.temperature_K;
-    double l = sum - (sp.HOverRT(t) - sp.SOverR(t)) - ln_p + ln_n;
-    l = std::min(l, ln_n);
-    s.ln_species[j] = l;
-    s.species_mol_per_kg[j] = std::exp(l);
-  }
-  return s;
-}
 
 }  // namespace
 
@@ -309,9 +282,8 @@ ChainResult ReactorChain::Evaluate(const ChainInlet& inlet, const ChainOptions& 
       z.n2o_mol_per_kg = nox.n2o_mol_per_kg;
       r.zones.push_back(z);
       // Warm start of the next evaluation: {T, ln n, pi}.
-      r.warm_start.push_back(st.temperature_K);
-      r.warm_start.push_back(std::log(st.total_mol_per_kg));
-      for (double pi : st.element_potentials) r.warm_start.push_back(pi);
+      const auto packed = PackWarmStart(st);
+      r.warm_start.insert(r.warm_start.end(), packed.begin(), packed.end());
     }
     r.exit_T_K = r.zones.back().temperature_K;
     // NOx = NO (+ NO2, not kinetic here) as NO2-equivalent mass per kg of fuel.

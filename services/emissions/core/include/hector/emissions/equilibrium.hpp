@@ -111,4 +111,13 @@ class EquilibriumSolver {
   std::vector<double> a_;  // elements x species, row-major
 };
 
+/// The compact warm start of a state: {T_K, ln n, pi_i (order of elements())}; empty for an
+/// empty state. 2 + (number of elements) values whatever the species count.
+std::vector<double> PackWarmStart(const EquilibriumState& s);
+/// Equilibrium state reconstructed from a packed warm start `w` (2 + elements values) at
+/// `pressure_Pa`: ln n_j = sum_i a_ij pi_i - g_j/RT - ln(P/P0) + ln n (the Gibbs condition),
+/// capped at n_j <= n.
+EquilibriumState StateFromPotentials(const EquilibriumSolver& solver, const double* w,
+                                     double pressure_Pa);
+
 }  // namespace hector::emissions

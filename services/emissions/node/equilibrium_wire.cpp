@@ -1,0 +1,167 @@
+#include "equilibrium_wire.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hector/common/errors.hpp"
+#include "hector/dds/convert.hpp"
+#include "hector/emissions/equilibrium.hpp"
+#include "hector/emissions/reactants.hpp"
+
+namespace hector::emissions {
+
+namespace {
+
+v1::SolverSummary ToWire(const EquilibriumSummary& s, double wall_time_s,
+                         const std::string& note) {
+  v1::SolverSummary w;
+  switch (s.termination) {
+    case Termination::kConverged:
+      w.termination(v1::kTerminationConverged);
+      break;
+    case Termination::kNoConvergence:
+      w.termination(v1::kTerminationNoConvergence);
+      break;
+    case Termination::kFailure:
+      w.termination(v1::kTerminationFailure);
+      break;
+  }
+  w.iterations(static_cast<std::uint32_t>(s.iterations));
+  w.final_residual(s.final_residual);
+  w.wall_time_s(wall_time_s);
+  w.message(note.empty() ? s.message : (s.message.empty() ? note : s.message + "; " + note));
+  return w;
+}
+
+// Why a point cannot be posed, or empty.
+std::string PointProblem(const v1::EquilibriumPointRequest& p) {
+  auto finite_positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (p.problem() != v1::kProblemHP && p.problem() != v1::kProblemTP) {
+    return "problem must be kProblemHP or kProblemTP";
+  }
+  if (p.fuel().empty()) return "fuel is empty (name a fuel species of the thermo data)";
+  if (!finite_positive(p.phi())) return "phi = " + std::to_string(p.phi()) + " (must be > 0)";
+  if (!finite_positive(p.t_in_K())) {
+    return "t_in_K = " + std::to_string(p.t_in_K()) + " (must be > 0)";
+  }
+  if (!finite_positive(p.p_atm())) {
+    return "p_atm = " + std::to_string(p.p_atm()) + " (must be > 0)";
+  }
+  if (p.problem() == v1::kProblemTP && !finite_positive(p.t_K())) {
+    return "a TP problem needs t_K > 0 (got " + std::to_string(p.t_K()) + ")";
+  }
+  if (p.problem() == v1::kProblemHP && p.t_K() != 0.0) {
+    return "t_K applies to a TP problem only (an HP point has t_K = 0)";
+  }
+  return {};
+}
+
+}  // namespace
+
+Status SolveEquilibriumBatch(const ThermoDatabase& db, const v1::EquilibriumRequest& request,
+                             v1::EquilibriumReply& reply) {
+  EquilibriumOptions options;
+  if (request.options().max_iterations() > 0) {
+    options.max_iterations = static_cast<int>(request.options().max_iterations());
+  }
+  if (request.options().tolerance() > 0.0) {
+    options.composition_tolerance = request.options().tolerance();
+  }
+  reply.points().resize(request.points().size());
+  std::string why;
+  if (!options.IsValid(&why)) {
+    Status bad{StatusCode::kBadRequest, "solver options: " + why};
+    for (auto& p : reply.points()) p.status(dds::ToWire(bad));
+    return bad;
+  }
+  // One solver per distinct species set of the batch.
+  std::map<std::vector<std::string>, std::unique_ptr<EquilibriumSolver>> solvers;
+  std::size_t bad_points = 0;
+  Status first_problem;
+  for (std::size_t i = 0; i < request.points().size(); ++i) {
+    const auto& in = request.points()[i];
+    auto& out = reply.points()[i];
+    const std::string at = "point " + std::to_string(i) + ": ";
+    Status status;
+    if (auto problem = PointProblem(in); !problem.empty()) {
+      status = {StatusCode::kBadRequest, at + problem};
+    } else try {
+      std::vector<std::string> species(in.species().begin(), in.species().end());
+      if (species.empty()) species = DefaultProducts18();
+      auto& solver = solvers[species];
+      if (!solver) solver = std::make_unique<EquilibriumSolver>(db, species);
+      const auto fa = MakeFuelAir(db, in.fuel(), in.phi(), in.t_in_K(), in.t_in_K());
+      EquilibriumProblem p;
+      p.kind =
+          in.problem() == v1::kProblemTP ? EquilibriumProblemKind::kTP : EquilibriumProblemKind::kHP;
+      p.pressure_Pa = in.p_atm() * kAtmosphere_Pa;
+      p.temperature_K = p.kind == EquilibriumProblemKind::kTP ? in.t_K() : 0.0;
+      p.enthalpy_J_per_kg = fa.mixture.Enthalpy_J_per_kg();
+      p.element_mol_per_kg = fa.mixture.ElementVector(*solver);
+
+      const std::size_t stride = 2 + solver->elements().size();
+      std::string note;
+      EquilibriumState warm;
+      const EquilibriumState* start = nullptr;
+      if (!in.warm_start().empty()) {
+        if (in.warm_start().size() == stride) {
+          warm = StateFromPotentials(*solver, in.warm_start().data(), p.pressure_Pa);
+          start = &warm;
+        } else {
+          note = "warm start ignored (" + std::to_string(in.warm_start().size()) +
+                 " values, expected " + std::to_string(stride) + ")";
+        }
+      }
+      const auto t0 = std::chrono::steady_clock::now();
+      EquilibriumState st;
+      auto summary = solver->Solve(p, options, start, &st);
+      if (!summary.converged() && start != nullptr) {
+        const int warm_iterations = summary.iterations;
+        summary = solver->Solve(p, options, nullptr, &st);
+        note = "warm start did not converge in " + std::to_string(warm_iterations) +
+               " iterations; solved cold";
+      }
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      out.T_K(st.temperature_K);
+      out.far(fa.far);
+      out.species().assign(solver->species().begin(), solver->species().end());
+      const auto x = st.MoleFractions();
+      out.X().assign(x.begin(), x.end());
+      out.converged(summary.converged());
+      out.iterations(static_cast<std::uint32_t>(summary.iterations));
+      out.summary(ToWire(summary, wall, note));
+      if (summary.converged()) {
+        const auto packed = PackWarmStart(st);
+        out.warm_start().assign(packed.begin(), packed.end());
+      } else {
+        status = {summary.termination == Termination::kNoConvergence ? StatusCode::kNoConvergence
+                                                                      : StatusCode::kFailed,
+                  at + summary.message};
+      }
+    } catch (const ConfigError& e) {
+      status = {StatusCode::kBadRequest, at + e.what()};
+    } catch (const ModelError& e) {
+      status = {StatusCode::kBadRequest, at + e.what()};
+    } catch (const std::exception& e) {
+      status = {StatusCode::kFailed, at + e.what()};
+    }
+    out.status(dds::ToWire(status));
+    if (!status.ok()) {
+      if (bad_points == 0) first_problem = status;
+      ++bad_points;
+    }
+  }
+  if (bad_points == 0) return {StatusCode::kOk, ""};
+  first_problem.message = std::to_string(bad_points) + " of " +
+                          std::to_string(request.points().size()) +
+                          " point(s) not solved; first: " + first_problem.message;
+  return first_problem;
+}
+
+}  // namespace hector::emissions
