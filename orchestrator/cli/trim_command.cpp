@@ -80,7 +80,12 @@ int Print(const TrimArgs& args, const v1::TrimReply& reply) {
   }
   for (std::size_t i = 0; i < reply.points().size(); ++i) {
     const auto& s = reply.points()[i].status();
-    if (s.code() != v1::kOk) std::fprintf(stderr, "point %zu: %s\n", i, s.message().c_str());
+    if (s.code() != v1::kOk) {
+      std::fprintf(stderr, "hector trim: %s\n", s.message().c_str());
+    } else if (reply.points()[i].flags() != 0) {
+      std::fprintf(stderr, "hector trim: point %zu flagged (flags %u): %s\n", i,
+                   reply.points()[i].flags(), reply.points()[i].summary().message().c_str());
+    }
   }
   return reply.status().code() == v1::kOk ? kExitOk : kExitInvalid;
 }

@@ -410,6 +410,20 @@ TEST(TrimCore, OutOfEnvelopeRequestsAreFlaggedNotThrown) {
   EXPECT_FALSE(bad_options.IsValid());
 }
 
+TEST(TrimCore, VneIsReducedAboveTheFlightManualMass) {
+  // Bo 105 flight manual (methodology §2.2): VNE 145 KIAS, 10 % lower above 2400 kg; at sea level
+  // EAS = CAS. 135 kt is inside VNE at 2350 kg and above the reduced 130.5 kt at 2450 kg.
+  const auto& a = Bo105();
+  EXPECT_DOUBLE_EQ(a.VneAt(2350.0), a.vne_cas_m_per_s);
+  EXPECT_NEAR(a.VneAt(2450.0), 0.9 * a.vne_cas_m_per_s, 1e-12);
+  Options o;
+  const auto light = Trim(a, Level(135.0, 2350.0), o);
+  EXPECT_FALSE(light.flags & kFlagAboveVne) << light.reasons;
+  const auto heavy = Trim(a, Level(135.0, 2450.0), o);
+  EXPECT_TRUE(heavy.flags & kFlagAboveVne) << heavy.reasons;
+  EXPECT_NE(heavy.reasons.find("reduced by 10 % above 2400 kg"), std::string::npos) << heavy.reasons;
+}
+
 TEST(TrimCore, PowerBudgetAddsEveryTerm) {
   const auto& a = Bo105();
   const auto p = ComputePowerBudget(a, 300e3, 20e3);

@@ -10,6 +10,19 @@ namespace hector::trim {
 
 namespace {
 
+// The core's reasons, one per line, as one "; "-separated line for a status message.
+std::string OneLine(const std::string& lines) {
+  std::string out;
+  std::size_t start = 0;
+  while (start < lines.size()) {
+    auto end = lines.find('\n', start);
+    if (end == std::string::npos) end = lines.size();
+    if (end > start) out += (out.empty() ? "" : "; ") + lines.substr(start, end - start);
+    start = end + 1;
+  }
+  return out;
+}
+
 v1::SolverSummary ToWire(const Summary& s, double wall_time_s) {
   v1::SolverSummary w;
   switch (s.status) {
@@ -103,13 +116,18 @@ Status SolveTrimBatch(const AircraftModel& aircraft, const v1::TrimRequest& requ
         out.iterations(static_cast<std::uint32_t>(r.summary.iterations));
         out.flags(r.flags);
         out.summary(ToWire(r.summary, wall));
+        // A converged point outside the envelope (above MTOW, VNE, power available) keeps the
+        // flag reasons in its summary message: the numbers are right, the point is not flyable.
+        if (r.converged() && r.flags != 0 && !r.reasons.empty()) {
+          out.summary().message(OneLine(r.reasons));
+        }
         auto x = c.AsArray();
         out.warm_start().assign(x.begin(), x.end());
         if (!r.converged()) {
           status = {r.summary.status == Summary::Status::kNoConvergence ? StatusCode::kNoConvergence
                                                                         : StatusCode::kFailed,
                     "point " + std::to_string(i) + ": " + r.summary.message +
-                        (r.reasons.empty() ? "" : " (" + r.reasons + ")")};
+                        (r.reasons.empty() ? "" : " (" + OneLine(r.reasons) + ")")};
         }
       }
     }

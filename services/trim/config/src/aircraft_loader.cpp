@@ -139,6 +139,8 @@ LoadedAircraft Convert(config::LoadedDocument doc, const std::string& path) {
   m.operating_mass_kg = a.operating_mass_kg();
   m.max_takeoff_mass_kg = a.max_takeoff_mass_kg();
   m.vne_cas_m_per_s = a.vne_cas_m_per_s();
+  m.vne_reduced_above_mass_kg = a.vne_reduced_above_mass_kg();
+  m.vne_reduction_fraction = a.vne_reduction_fraction();
   out.aircraft = m;
   return out;
 }

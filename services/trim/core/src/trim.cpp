@@ -355,9 +355,15 @@ TrimResult Trim(const AircraftModel& ac, const FlightCondition& fc, const Option
   }
   const double eas =
       fc.airspeed_m_per_s * std::sqrt(fc.density_kg_per_m3 / isa::kSeaLevelDensity_kg_per_m3);
-  if (ac.vne_cas_m_per_s > 0.0 && eas > ac.vne_cas_m_per_s) {
+  const double vne = ac.VneAt(fc.gross_mass_kg);
+  if (ac.vne_cas_m_per_s > 0.0 && eas > vne) {
     res.flags |= kFlagAboveVne;
-    reasons << "equivalent airspeed " << eas << " m/s above VNE " << ac.vne_cas_m_per_s << " m/s\n";
+    reasons << "equivalent airspeed " << eas << " m/s above VNE " << vne << " m/s";
+    if (vne < ac.vne_cas_m_per_s) {
+      reasons << " (reduced by " << ac.vne_reduction_fraction * 100.0 << " % above "
+              << ac.vne_reduced_above_mass_kg << " kg)";
+    }
+    reasons << "\n";
   }
 
   std::array<double, 6> x = (warm_start ? *warm_start : ColdStart(ac, fc)).AsArray();

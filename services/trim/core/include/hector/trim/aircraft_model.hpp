@@ -114,6 +114,14 @@ struct AircraftModel {
   double operating_mass_kg = 0.0;
   double max_takeoff_mass_kg = 0.0;
   double vne_cas_m_per_s = 0.0;
+  /// Above this gross mass VNE is reduced by vne_reduction_fraction (flight manual; 0 = never).
+  double vne_reduced_above_mass_kg = 0.0;
+  double vne_reduction_fraction = 0.0;
+  /// VNE (calibrated/equivalent airspeed) at a gross mass.
+  double VneAt(double gross_mass_kg) const {
+    const bool reduced = vne_reduced_above_mass_kg > 0.0 && gross_mass_kg > vne_reduced_above_mass_kg;
+    return vne_cas_m_per_s * (reduced ? 1.0 - vne_reduction_fraction : 1.0);
+  }
 };
 
 }  // namespace hector::trim
