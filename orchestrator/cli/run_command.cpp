@@ -46,9 +46,24 @@ using CommandClient =
 
 const std::vector<std::string> kRoles = {"trim", "engine", "emissions", "orchestrator"};
 
+/// The progress line: rewritten in place on a terminal; to a file or pipe, one line per stage and
+/// iteration (the text before " segment"), so logs stay readable.
+bool StderrIsTerminal() {
+  static const bool tty = isatty(fileno(stderr)) != 0;
+  return tty;
+}
+
 void ProgressLine(bool quiet, const std::string& text) {
   if (quiet) return;
-  std::fprintf(stderr, "\r\033[Khector run: %s", text.c_str());
+  if (StderrIsTerminal()) {
+    std::fprintf(stderr, "\r\033[Khector run: %s", text.c_str());
+  } else {
+    static std::string last_key;
+    const std::string key = text.substr(0, text.find(" segment "));
+    if (key == last_key) return;
+    last_key = key;
+    std::fprintf(stderr, "hector run: %s\n", text.c_str());
+  }
   std::fflush(stderr);
 }
 
@@ -109,7 +124,10 @@ mission::MissionResult RunThroughOrchestrator(dds::Participant& participant,
     auto status = client.Submit(Command(v1::kCommandStatus, run)).get();
     if (!status.reply) throw std::runtime_error("status failed: " + status.status.message);
     state = status.reply->state();
-    ProgressLine(args.quiet, state + " " + status.status.message);
+    const std::string& message = status.status.message;
+    ProgressLine(args.quiet, message.empty()                ? state
+                             : message.rfind(state, 0) == 0 ? message
+                                                            : state + " " + message);
   }
   if (state != "done") {
     auto status = client.Submit(Command(v1::kCommandStatus, run)).get();
@@ -178,7 +196,7 @@ int Run(const RunArgs& args, const dds::CommonFlags& flags) {
                                           ports.emissions->counters().points});
     result.provenance.numbers["client_wall_time_s"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    if (!args.quiet) std::fputs("\n", stderr);
+    if (!args.quiet && StderrIsTerminal()) std::fputs("\n", stderr);
     return Output(args, result);
   }
 
@@ -226,7 +244,7 @@ int Run(const RunArgs& args, const dds::CommonFlags& flags) {
   result.provenance.numbers["client_wall_time_s"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   result.provenance.strings["namespace"] = use.namespace_name;
-  if (!args.quiet) std::fputs("\n", stderr);
+  if (!args.quiet && StderrIsTerminal()) std::fputs("\n", stderr);
   participant.reset();
   if (launcher) {
     const int killed = launcher->Stop();
