@@ -1,6 +1,8 @@
 // `hector validate`: exit codes and the `file:line:column: field: message` lines on stderr.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <regex>
 #include <sstream>
 
@@ -79,6 +81,55 @@ TEST(CliFoca, JsonReproducesTheWorkedTakeOffCheck) {
   auto bad = RunCommand({BinPath("hector"), "foca", "--shp", "500", "--max-shp", "420"});
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("shp <= max-shp"), std::string::npos) << bad.err;
+}
+
+
+TEST(CliValidate, ModelDocumentsAreCheckedByTheirOwnLoaders) {
+  // Every shipped engine and combustor document and calibration validates; a calibration is
+  // checked with the document it belongs to.
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {"data/engines/allison-250-c20b.textproto", "ok (hector.doc.Engine)"},
+      {"data/engines/pycycle-single-spool.textproto", "ok (hector.doc.Engine)"},
+      {"data/engines/allison-250-c20b.calibration.textproto",
+       "ok (hector.doc.EngineCalibration, with "},
+      {"data/combustors/allison-250-c20b.textproto", "ok (hector.doc.Combustor)"},
+      {"data/combustors/allison-250-c20b.foca-approx.calibration.textproto",
+       "ok (hector.doc.CombustorCalibration, with "},
+      {"data/combustors/allison-250-c20b.foca-lower.calibration.textproto",
+       "ok (hector.doc.CombustorCalibration, with "},
+      {"data/combustors/allison-250-c20b.foca-upper.calibration.textproto",
+       "ok (hector.doc.CombustorCalibration, with "},
+  };
+  for (const auto& [file, expected] : files) {
+    auto r = RunCommand({BinPath("hector"), "validate", SourcePath(file)});
+    EXPECT_EQ(r.exit_code, 0) << file << "\n" << r.err;
+    EXPECT_NE(r.out.find(expected), std::string::npos) << r.out;
+  }
+}
+
+TEST(CliValidate, ABadCombustorValueIsALocatedError) {
+  // A copy of the combustor with an air fraction above 1 (and its thermo file beside it).
+  namespace fs = std::filesystem;
+  const auto dir = fs::path(MakeTempDir());
+  std::ifstream in(SourcePath("data/combustors/allison-250-c20b.textproto"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const std::string good = "primary_air_fraction: 0.15";
+  const auto at = text.find(good);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, good.size(), "primary_air_fraction: 1.5");
+  const auto bad = (dir / "combustor.textproto").string();
+  std::ofstream(bad) << text;
+  fs::create_directories(dir / ".." / "thermo");
+  fs::copy_file(SourcePath("data/thermo/nasa9_cea_subset.inp"),
+                dir / ".." / "thermo" / "nasa9_cea_subset.inp",
+                fs::copy_options::overwrite_existing);
+  auto r = RunCommand({BinPath("hector"), "validate", bad});
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find(bad + ":"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("primary_air_fraction"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("1.5"), std::string::npos) << r.err;
 }
 
 }  // namespace
