@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "service_call.hpp"
 #include "emissions_msgsPubSubTypes.h"
 #include "emissions_wire.hpp"
 #include "hector/common/identity.hpp"
@@ -117,41 +118,23 @@ int Run(const EmissionsArgs& args, const dds::CommonFlags& flags) {
     return Print(args, reply);
   }
   // Through the service: this process holds the resolved model; the service fetches it by hash.
-  dds::Participant participant(dds::ToParticipantOptions(flags, "cli", MakeInstanceId("cli", "")));
-  dds::WorkQueue queue;
-  dds::ModelHolder holder(participant, queue, participant.options().instance_id);
-  request.combustor(holder.Add("combustor", loaded.model->geometry.name, loaded.resolved_text));
-  if (!loaded.data_set.empty()) {
-    v1::ModelRef cal;
-    cal.kind("calibration");
-    cal.name(loaded.data_set);
-    cal.sha256(loaded.sha256);  // the calibration is part of the resolved combustor model
-    request.calibration(cal);
-  }
-  dds::ClientOptions o;
-  o.role = "emissions";
-  o.request_topic = dds::topics::kEmissionsRequest;
-  o.reply_topic = dds::topics::kEmissionsReply;
-  o.timeout = std::chrono::milliseconds(static_cast<long>(args.timeout_s * 1000.0));
-  o.max_attempts = 2;
-  dds::RequestClient<v1::EmissionsRequest, v1::EmissionsRequestPubSubType, v1::EmissionsReply,
-                     v1::EmissionsReplyPubSubType>
-      client(participant, o);
-  if (!client.WaitForReplicas(1, std::chrono::seconds(5))) {
-    std::fprintf(stderr,
-                 "hector emissions: no emissions service ready in namespace '%s' on domain %d "
-                 "within 5 s (start hector-emissions, or use --in-process)\n",
-                 flags.namespace_name.c_str(), flags.domain_id);
-    queue.Stop();
-    return kExitTimeout;
-  }
-  auto result = client.Submit(request).get();
-  queue.Stop();
-  if (!result.reply) {
-    std::fprintf(stderr, "hector emissions: %s\n", result.status.message.c_str());
-    return result.status.code == StatusCode::kTimeout ? kExitTimeout : kExitInvalid;
-  }
-  return Print(args, *result.reply);
+  const ServiceCall call{"hector emissions",           "emissions",
+                         "hector-emissions",           dds::topics::kEmissionsRequest,
+                         dds::topics::kEmissionsReply, args.timeout_s};
+  return CallService<v1::EmissionsRequest, v1::EmissionsRequestPubSubType, v1::EmissionsReply,
+                     v1::EmissionsReplyPubSubType>(
+      flags, call, std::move(request),
+      [&](dds::ModelHolder& holder, v1::EmissionsRequest& r) {
+        r.combustor(holder.Add("combustor", loaded.model->geometry.name, loaded.resolved_text));
+        if (!loaded.data_set.empty()) {
+          v1::ModelRef cal;
+          cal.kind("calibration");
+          cal.name(loaded.data_set);
+          cal.sha256(loaded.sha256);  // the calibration is part of the resolved combustor model
+          r.calibration(cal);
+        }
+      },
+      [&](const v1::EmissionsReply& reply) { return Print(args, reply); });
 }
 
 int RunCalibrate(const CalibrateArgs& args) {

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "service_call.hpp"
 #include "engine_msgsPubSubTypes.h"
 #include "engine_wire.hpp"
 #include "hector/common/identity.hpp"
@@ -158,34 +159,16 @@ int Run(const EngineArgs& args, const dds::CommonFlags& flags) {
     reply.status(dds::ToWire(engine::SolveEngineBatch(*loaded.engine, request, reply)));
     return Print(args, *loaded.engine, reply);
   }
-  dds::Participant participant(dds::ToParticipantOptions(flags, "cli", MakeInstanceId("cli", "")));
-  dds::WorkQueue queue;
-  dds::ModelHolder holder(participant, queue, participant.options().instance_id);
-  request.engine(holder.Add("engine", resolved.name, resolved.text));
-  dds::ClientOptions o;
-  o.role = "engine";
-  o.request_topic = dds::topics::kEngineRequest;
-  o.reply_topic = dds::topics::kEngineReply;
-  o.timeout = std::chrono::milliseconds(static_cast<long>(args.timeout_s * 1000.0));
-  o.max_attempts = 2;
-  dds::RequestClient<v1::EngineRequest, v1::EngineRequestPubSubType, v1::EngineReply,
-                     v1::EngineReplyPubSubType>
-      client(participant, o);
-  if (!client.WaitForReplicas(1, std::chrono::seconds(5))) {
-    std::fprintf(stderr,
-                 "hector engine: no engine service ready in namespace '%s' on domain %d within "
-                 "5 s (start hector-engine, or use --in-process)\n",
-                 flags.namespace_name.c_str(), flags.domain_id);
-    queue.Stop();
-    return kExitTimeout;
-  }
-  auto result = client.Submit(request).get();
-  queue.Stop();
-  if (!result.reply) {
-    std::fprintf(stderr, "hector engine: %s\n", result.status.message.c_str());
-    return result.status.code == StatusCode::kTimeout ? kExitTimeout : kExitInvalid;
-  }
-  return Print(args, *loaded.engine, *result.reply);
+  const ServiceCall call{"hector engine",           "engine",
+                         "hector-engine",           dds::topics::kEngineRequest,
+                         dds::topics::kEngineReply, args.timeout_s};
+  return CallService<v1::EngineRequest, v1::EngineRequestPubSubType, v1::EngineReply,
+                     v1::EngineReplyPubSubType>(
+      flags, call, std::move(request),
+      [&](dds::ModelHolder& holder, v1::EngineRequest& r) {
+        r.engine(holder.Add("engine", resolved.name, resolved.text));
+      },
+      [&](const v1::EngineReply& reply) { return Print(args, *loaded.engine, reply); });
 }
 
 std::string Today() {

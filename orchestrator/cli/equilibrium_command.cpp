@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "service_call.hpp"
 #include "emissions_msgsPubSubTypes.h"
 #include "equilibrium_wire.hpp"
 #include "hector/common/identity.hpp"
@@ -155,35 +156,17 @@ int Run(const EquilibriumArgs& args, const dds::CommonFlags& flags) {
     return Print(args, reply);
   }
   // Through the service: this process holds the thermo text; the service fetches it by hash.
-  dds::Participant participant(dds::ToParticipantOptions(flags, "cli", MakeInstanceId("cli", "")));
-  dds::WorkQueue queue;
-  dds::ModelHolder holder(participant, queue, participant.options().instance_id);
-  request.thermo(holder.Add("thermo", std::filesystem::path(thermo_path).filename().string(),
+  const ServiceCall call{"hector equilibrium",           "emissions",
+                         "hector-emissions",             dds::topics::kEquilibriumRequest,
+                         dds::topics::kEquilibriumReply, args.timeout_s};
+  return CallService<v1::EquilibriumRequest, v1::EquilibriumRequestPubSubType,
+                     v1::EquilibriumReply, v1::EquilibriumReplyPubSubType>(
+      flags, call, std::move(request),
+      [&](dds::ModelHolder& holder, v1::EquilibriumRequest& r) {
+        r.thermo(holder.Add("thermo", std::filesystem::path(thermo_path).filename().string(),
                             text.str()));
-  dds::ClientOptions o;
-  o.role = "emissions";
-  o.request_topic = dds::topics::kEquilibriumRequest;
-  o.reply_topic = dds::topics::kEquilibriumReply;
-  o.timeout = std::chrono::milliseconds(static_cast<long>(args.timeout_s * 1000.0));
-  o.max_attempts = 2;
-  dds::RequestClient<v1::EquilibriumRequest, v1::EquilibriumRequestPubSubType,
-                     v1::EquilibriumReply, v1::EquilibriumReplyPubSubType>
-      client(participant, o);
-  if (!client.WaitForReplicas(1, std::chrono::seconds(5))) {
-    std::fprintf(stderr,
-                 "hector equilibrium: no emissions service ready in namespace '%s' on domain %d "
-                 "within 5 s (start hector-emissions, or use --in-process)\n",
-                 flags.namespace_name.c_str(), flags.domain_id);
-    queue.Stop();
-    return kExitTimeout;
-  }
-  auto result = client.Submit(request).get();
-  queue.Stop();
-  if (!result.reply) {
-    std::fprintf(stderr, "hector equilibrium: %s\n", result.status.message.c_str());
-    return result.status.code == StatusCode::kTimeout ? kExitTimeout : kExitInvalid;
-  }
-  return Print(args, *result.reply);
+      },
+      [&](const v1::EquilibriumReply& reply) { return Print(args, reply); });
 }
 
 }  // namespace

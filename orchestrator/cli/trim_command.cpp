@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "service_call.hpp"
 #include "hector/common/identity.hpp"
 #include "hector/dds/model_store.hpp"
 #include "hector/dds/request_client.hpp"
@@ -120,34 +121,16 @@ int Run(const TrimArgs& args, const dds::CommonFlags& flags) {
   std::ifstream in(args.aircraft, std::ios::binary);
   std::stringstream text;
   text << in.rdbuf();
-  dds::Participant participant(dds::ToParticipantOptions(flags, "cli", MakeInstanceId("cli", "")));
-  dds::WorkQueue queue;
-  dds::ModelHolder holder(participant, queue, participant.options().instance_id);
-  request.aircraft(holder.Add("aircraft", args.aircraft, text.str()));
-  dds::ClientOptions o;
-  o.role = "trim";
-  o.request_topic = dds::topics::kTrimRequest;
-  o.reply_topic = dds::topics::kTrimReply;
-  o.timeout = std::chrono::milliseconds(static_cast<long>(args.timeout_s * 1000.0));
-  o.max_attempts = 2;
-  dds::RequestClient<v1::TrimRequest, v1::TrimRequestPubSubType, v1::TrimReply,
-                     v1::TrimReplyPubSubType>
-      client(participant, o);
-  if (!client.WaitForReplicas(1, std::chrono::seconds(5))) {
-    std::fprintf(stderr,
-                 "hector trim: no trim service ready in namespace '%s' on domain %d within 5 s "
-                 "(start hector-trim, or use --in-process)\n",
-                 flags.namespace_name.c_str(), flags.domain_id);
-    queue.Stop();
-    return kExitTimeout;
-  }
-  auto result = client.Submit(request).get();
-  queue.Stop();
-  if (!result.reply) {
-    std::fprintf(stderr, "hector trim: %s\n", result.status.message.c_str());
-    return result.status.code == StatusCode::kTimeout ? kExitTimeout : kExitInvalid;
-  }
-  return Print(args, *result.reply);
+  const ServiceCall call{"hector trim",           "trim",
+                         "hector-trim",           dds::topics::kTrimRequest,
+                         dds::topics::kTrimReply, args.timeout_s};
+  return CallService<v1::TrimRequest, v1::TrimRequestPubSubType, v1::TrimReply,
+                     v1::TrimReplyPubSubType>(
+      flags, call, std::move(request),
+      [&](dds::ModelHolder& holder, v1::TrimRequest& r) {
+        r.aircraft(holder.Add("aircraft", args.aircraft, text.str()));
+      },
+      [&](const v1::TrimReply& reply) { return Print(args, reply); });
 }
 
 }  // namespace

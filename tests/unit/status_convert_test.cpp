@@ -51,6 +51,20 @@ TEST(StatusConvert, HeadersRoundTripFieldByField) {
   EXPECT_EQ(dds::FromWire(rw), r);
 }
 
+TEST(BatchStatus, OkUnlessAPointFailedThenTheFirstWithACount) {
+  BatchStatus all_ok("not solved");
+  all_ok.Add({});
+  all_ok.Add({});
+  EXPECT_EQ(all_ok.Result(2), (Status{StatusCode::kOk, ""}));
+  BatchStatus some("not trimmed");
+  some.Add({});
+  some.Add({StatusCode::kNoConvergence, "point 1: iteration cap"});
+  some.Add({StatusCode::kBadRequest, "point 2: mass < 0"});
+  const auto r = some.Result(3);
+  EXPECT_EQ(r.code, StatusCode::kNoConvergence);
+  EXPECT_EQ(r.message, "2 of 3 point(s) not trimmed; first: point 1: iteration cap");
+}
+
 TEST(StatusConvert, AddressedRequests) {
   RequestHeader h;
   EXPECT_TRUE(IsAddressedTo(h, "trim-a"));  // empty target: any replica

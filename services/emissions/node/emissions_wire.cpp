@@ -61,8 +61,7 @@ Status SolveEmissionsBatch(const CombustorModel& model, const v1::EmissionsReque
     return bad;
   }
   reply.points().resize(request.points().size());
-  std::size_t bad_points = 0;
-  Status first_problem;
+  BatchStatus batch("not evaluated");
   for (std::size_t i = 0; i < request.points().size(); ++i) {
     const auto& in = request.points()[i];
     auto& out = reply.points()[i];
@@ -101,16 +100,9 @@ Status SolveEmissionsBatch(const CombustorModel& model, const v1::EmissionsReque
     out.iterations(static_cast<std::uint32_t>(r.summary.iterations));
     out.summary(ToWire(r.summary, wall));
     out.status(dds::ToWire(status));
-    if (!status.ok()) {
-      if (bad_points == 0) first_problem = status;
-      ++bad_points;
-    }
+    batch.Add(status);
   }
-  if (bad_points == 0) return {StatusCode::kOk, ""};
-  first_problem.message = std::to_string(bad_points) + " of " +
-                          std::to_string(request.points().size()) +
-                          " point(s) not evaluated; first: " + first_problem.message;
-  return first_problem;
+  return batch.Result(request.points().size());
 }
 
 }  // namespace hector::emissions

@@ -81,8 +81,7 @@ Status SolveEquilibriumBatch(const ThermoDatabase& db, const v1::EquilibriumRequ
   }
   // One solver per distinct species set of the batch.
   std::map<std::vector<std::string>, std::unique_ptr<EquilibriumSolver>> solvers;
-  std::size_t bad_points = 0;
-  Status first_problem;
+  BatchStatus batch("not solved");
   for (std::size_t i = 0; i < request.points().size(); ++i) {
     const auto& in = request.points()[i];
     auto& out = reply.points()[i];
@@ -152,16 +151,9 @@ Status SolveEquilibriumBatch(const ThermoDatabase& db, const v1::EquilibriumRequ
       status = {StatusCode::kFailed, at + e.what()};
     }
     out.status(dds::ToWire(status));
-    if (!status.ok()) {
-      if (bad_points == 0) first_problem = status;
-      ++bad_points;
-    }
+    batch.Add(status);
   }
-  if (bad_points == 0) return {StatusCode::kOk, ""};
-  first_problem.message = std::to_string(bad_points) + " of " +
-                          std::to_string(request.points().size()) +
-                          " point(s) not solved; first: " + first_problem.message;
-  return first_problem;
+  return batch.Result(request.points().size());
 }
 
 }  // namespace hector::emissions

@@ -57,8 +57,7 @@ Status SolveEngineBatch(const EngineModel& engine, const v1::EngineRequest& requ
     for (auto& p : reply.points()) p.status(dds::ToWire(bad));
     return bad;
   }
-  std::size_t bad_points = 0;
-  Status first_problem;
+  BatchStatus batch("not solved");
   const auto n_unknowns = static_cast<std::size_t>(engine.unknown_count());
   for (std::size_t i = 0; i < request.points().size(); ++i) {
     const auto& in = request.points()[i];
@@ -123,16 +122,9 @@ Status SolveEngineBatch(const EngineModel& engine, const v1::EngineRequest& requ
       }
     }
     out.status(dds::ToWire(status));
-    if (!status.ok()) {
-      if (bad_points == 0) first_problem = status;
-      ++bad_points;
-    }
+    batch.Add(status);
   }
-  if (bad_points == 0) return {StatusCode::kOk, ""};
-  first_problem.message = std::to_string(bad_points) + " of " +
-                          std::to_string(request.points().size()) +
-                          " point(s) not solved; first: " + first_problem.message;
-  return first_problem;
+  return batch.Result(request.points().size());
 }
 
 }  // namespace hector::engine

@@ -69,8 +69,7 @@ Status SolveTrimBatch(const AircraftModel& aircraft, const v1::TrimRequest& requ
   }
 
   reply.points().resize(request.points().size());
-  std::size_t bad_points = 0;
-  Status first_problem;
+  BatchStatus batch("not trimmed");
   for (std::size_t i = 0; i < request.points().size(); ++i) {
     const auto& in = request.points()[i];
     auto& out = reply.points()[i];
@@ -132,16 +131,9 @@ Status SolveTrimBatch(const AircraftModel& aircraft, const v1::TrimRequest& requ
       }
     }
     out.status(dds::ToWire(status));
-    if (!status.ok()) {
-      if (bad_points == 0) first_problem = status;
-      ++bad_points;
-    }
+    batch.Add(status);
   }
-  if (bad_points == 0) return {StatusCode::kOk, ""};
-  first_problem.message = std::to_string(bad_points) + " of " +
-                          std::to_string(request.points().size()) +
-                          " point(s) not trimmed; first: " + first_problem.message;
-  return first_problem;
+  return batch.Result(request.points().size());
 }
 
 }  // namespace hector::trim

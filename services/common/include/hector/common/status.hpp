@@ -1,8 +1,10 @@
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 
 namespace hector {
 
@@ -29,6 +31,29 @@ struct Status {
   std::string message;
   bool ok() const { return code == StatusCode::kOk; }
   friend bool operator==(const Status&, const Status&) = default;
+};
+
+/// The reply status of a batch of points: kOk when every point is, else the first failed
+/// point's code with "<n> of <total> point(s) <not done>; first: <its message>".
+class BatchStatus {
+ public:
+  /// `not_done` says what did not happen to a failed point: "not trimmed", "not solved" ...
+  explicit BatchStatus(std::string not_done) : not_done_(std::move(not_done)) {}
+  void Add(const Status& point) {
+    if (point.ok()) return;
+    if (failed_ == 0) first_ = point;
+    ++failed_;
+  }
+  Status Result(std::size_t total) const {
+    if (failed_ == 0) return {StatusCode::kOk, ""};
+    return {first_.code, std::to_string(failed_) + " of " + std::to_string(total) + " point(s) " +
+                             not_done_ + "; first: " + first_.message};
+  }
+
+ private:
+  std::string not_done_;
+  std::size_t failed_ = 0;
+  Status first_;
 };
 
 /// Addressed request header (architecture §1). timeout_ms is relative.
