@@ -10,9 +10,18 @@ namespace hector::emissions {
 
 namespace {
 
-v1::SolverSummary ToWire(const ChainSummary& s, double wall_time_s) {
+
+void AnswerAll(const v1::EmissionsRequest& request, v1::EmissionsReply& reply, const Status& s) {
+  reply.points().resize(request.points().size());
+  for (auto& p : reply.points()) p.status(dds::ToWire(s));
+}
+
+}  // namespace
+
+v1::SolverSummary SummaryToWire(Termination termination, int iterations, double final_residual,
+                                double wall_time_s, const std::string& message) {
   v1::SolverSummary w;
-  switch (s.termination) {
+  switch (termination) {
     case Termination::kConverged:
       w.termination(v1::kTerminationConverged);
       break;
@@ -23,19 +32,12 @@ v1::SolverSummary ToWire(const ChainSummary& s, double wall_time_s) {
       w.termination(v1::kTerminationFailure);
       break;
   }
-  w.iterations(static_cast<std::uint32_t>(s.iterations));
-  w.final_residual(s.final_residual);
+  w.iterations(static_cast<std::uint32_t>(iterations));
+  w.final_residual(final_residual);
   w.wall_time_s(wall_time_s);
-  w.message(s.message);
+  w.message(message);
   return w;
 }
-
-void AnswerAll(const v1::EmissionsRequest& request, v1::EmissionsReply& reply, const Status& s) {
-  reply.points().resize(request.points().size());
-  for (auto& p : reply.points()) p.status(dds::ToWire(s));
-}
-
-}  // namespace
 
 Status SolveEmissionsBatch(const CombustorModel& model, const v1::EmissionsRequest& request,
                            v1::EmissionsReply& reply) {
@@ -98,7 +100,8 @@ Status SolveEmissionsBatch(const CombustorModel& model, const v1::EmissionsReque
     }
     out.converged(r.summary.converged());
     out.iterations(static_cast<std::uint32_t>(r.summary.iterations));
-    out.summary(ToWire(r.summary, wall));
+    out.summary(SummaryToWire(r.summary.termination, r.summary.iterations,
+                              r.summary.final_residual, wall, r.summary.message));
     out.status(dds::ToWire(status));
     batch.Add(status);
   }

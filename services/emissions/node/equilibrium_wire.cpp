@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "emissions_wire.hpp"
 #include "hector/common/errors.hpp"
 #include "hector/dds/convert.hpp"
 #include "hector/emissions/equilibrium.hpp"
@@ -17,26 +18,6 @@ namespace hector::emissions {
 
 namespace {
 
-v1::SolverSummary ToWire(const EquilibriumSummary& s, double wall_time_s,
-                         const std::string& note) {
-  v1::SolverSummary w;
-  switch (s.termination) {
-    case Termination::kConverged:
-      w.termination(v1::kTerminationConverged);
-      break;
-    case Termination::kNoConvergence:
-      w.termination(v1::kTerminationNoConvergence);
-      break;
-    case Termination::kFailure:
-      w.termination(v1::kTerminationFailure);
-      break;
-  }
-  w.iterations(static_cast<std::uint32_t>(s.iterations));
-  w.final_residual(s.final_residual);
-  w.wall_time_s(wall_time_s);
-  w.message(note.empty() ? s.message : (s.message.empty() ? note : s.message + "; " + note));
-  return w;
-}
 
 // Why a point cannot be posed, or empty.
 std::string PointProblem(const v1::EquilibriumPointRequest& p) {
@@ -134,7 +115,10 @@ Status SolveEquilibriumBatch(const ThermoDatabase& db, const v1::EquilibriumRequ
       out.X().assign(x.begin(), x.end());
       out.converged(summary.converged());
       out.iterations(static_cast<std::uint32_t>(summary.iterations));
-      out.summary(ToWire(summary, wall, note));
+      out.summary(SummaryToWire(
+          summary.termination, summary.iterations, summary.final_residual, wall,
+          note.empty() ? summary.message
+                       : (summary.message.empty() ? note : summary.message + "; " + note)));
       if (summary.converged()) {
         const auto packed = PackWarmStart(st);
         out.warm_start().assign(packed.begin(), packed.end());
