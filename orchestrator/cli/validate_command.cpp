@@ -19,6 +19,7 @@
 #include "commands.hpp"
 #include "hector/proto/engine.pb.h"
 #include "hector/config/document.hpp"
+#include "hector/config/validators.hpp"
 #include "hector/emissions/combustor_loader.hpp"
 #include "hector/engine/engine_loader.hpp"
 
@@ -145,6 +146,11 @@ void AddValidateCommand(CLI::App& app, std::function<int()>& run) {
           diagnostics = std::move(check.diagnostics);
           checked_with = check.checked_with;
           ok = !config::HasErrors(diagnostics);
+        } else if (!type_name.empty() && config::DocumentTypes().count(type_name) == 0) {
+          std::string known;
+          for (const auto& n : config::KnownDocumentTypes()) known += (known.empty() ? "" : ", ") + n;
+          for (const auto& [n, check] : ModelDocumentChecks()) known += ", " + n;
+          diagnostics.push_back(Error(f, "proto-message", "value " + type_name + " violates: one of " + known));
         } else {
           auto doc = config::LoadDocument(
               f, args->type.empty() ? std::nullopt : std::optional<std::string>(args->type));

@@ -107,6 +107,20 @@ TEST(CliValidate, ModelDocumentsAreCheckedByTheirOwnLoaders) {
   }
 }
 
+TEST(CliValidate, AnUnknownTypeListsEveryKnownOne) {
+  const auto path = MakeTempDir() + "/unknown.textproto";
+  std::ofstream(path) << "# proto-message: hector.doc.Nonsense\nfoo: 1\n";
+  auto r = RunCommand({BinPath("hector"), "validate", path});
+  EXPECT_EQ(r.exit_code, 1);
+  for (const char* type : {"hector.doc.Mission", "hector.doc.Aircraft", "hector.doc.Engine",
+                           "hector.doc.EngineCalibration", "hector.doc.Combustor",
+                           "hector.doc.CombustorCalibration"}) {
+    EXPECT_NE(r.err.find(type), std::string::npos) << type << ": " << r.err;
+  }
+  EXPECT_NE(r.err.find(path + ":1:1: proto-message: value hector.doc.Nonsense"), std::string::npos)
+      << r.err;
+}
+
 TEST(CliValidate, ABadCombustorValueIsALocatedError) {
   // A copy of the combustor with an air fraction above 1 (and its thermo file beside it).
   namespace fs = std::filesystem;
