@@ -20,11 +20,13 @@ set_tests_properties(fixture.dds_cleanup PROPERTIES FIXTURES_CLEANUP dds LABELS 
 add_test(NAME fixture.dds_setup COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/clean_shm.sh)
 set_tests_properties(fixture.dds_setup PROPERTIES FIXTURES_SETUP dds LABELS "integration")
 
-# hector_gtest(NAME LABEL [DOMAIN N] [LOCK] SOURCES... LIBS...)
+# hector_gtest(NAME LABEL [DOMAIN N] [LOCK] [SERIAL] SOURCES... LIBS...)
 # Integration tests get a DDS domain of their own (1..99), the pid directory, a cleared Fast DDS
-# environment and the dds fixtures; LOCK serializes multi-process tests on 2 cores.
+# environment and the dds fixtures; LOCK serializes multi-process tests on 2 cores; SERIAL runs
+# the tests alone (RUN_SERIAL), for wall-clock bounds of the services that unrelated CPU-bound
+# tests running beside them would otherwise eat into.
 function(hector_gtest name label)
-  cmake_parse_arguments(T "LOCK" "DOMAIN;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "LOCK;SERIAL" "DOMAIN;TIMEOUT" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE hector_test_support ${T_LIBS} GTest::gtest GTest::gtest_main)
   hector_target_warnings(${name})
@@ -43,6 +45,9 @@ function(hector_gtest name label)
   if(T_LOCK)
     list(APPEND props RESOURCE_LOCK dds_processes)
   endif()
+  if(T_SERIAL)
+    list(APPEND props RUN_SERIAL TRUE)
+  endif()
   gtest_discover_tests(${name} TEST_PREFIX "${label}." DISCOVERY_TIMEOUT 30 PROPERTIES ${props})
 endfunction()
 
@@ -53,7 +58,7 @@ hector_gtest(config_errors_test unit SOURCES unit/config_errors_test.cpp LIBS he
 hector_gtest(dependency_rule_test unit SOURCES unit/dependency_rule_test.cpp)
 hector_gtest(cli_validate_test unit SOURCES unit/cli_validate_test.cpp)
 hector_gtest(foca_test unit SOURCES unit/foca_test.cpp LIBS hector_common)
-hector_gtest(services_test integration DOMAIN 11 LOCK TIMEOUT 90
+hector_gtest(services_test integration DOMAIN 11 LOCK SERIAL TIMEOUT 90
              SOURCES integration/services_test.cpp LIBS hector_dds nlohmann_json::nlohmann_json)
 
 # Test-only echo service (not installed) and the request/reply runtime tests.
