@@ -17,6 +17,7 @@
 #include "hector/emissions/combustor_loader.hpp"
 #include "hector/common/sha256.hpp"
 #include "process.hpp"
+#include "service_client.hpp"
 
 namespace hector::test {
 namespace {
@@ -28,12 +29,7 @@ const char* kCalibration = "data/combustors/allison-250-c20b.foca-approx.calibra
 
 TEST(EmissionsService, ServiceEqualsInProcessBitForBit) {
   auto ns = UniqueNamespace("emissions");
-  auto dir = MakeTempDir();
-  SpawnOptions so;
-  so.stderr_path = dir + "/emissions.log";
-  auto service = ChildProcess::Spawn(
-      {BinPath("hector-emissions"), "--domain-id", std::to_string(TestDomain()), "--namespace", ns},
-      so);
+  auto service = SpawnService("hector-emissions", ns);
   std::vector<std::string> cli = {BinPath("hector"),
                                   "emissions",
                                   "--combustor",
@@ -75,32 +71,16 @@ TEST(EmissionsService, ServiceEqualsInProcessBitForBit) {
 
 TEST(EmissionsService, BadPointsAndUnknownModelsAreAnsweredWithAStatus) {
   auto ns = UniqueNamespace("emissionsbad");
-  auto dir = MakeTempDir();
-  SpawnOptions so;
-  so.stderr_path = dir + "/emissions.log";
-  auto service = ChildProcess::Spawn(
-      {BinPath("hector-emissions"), "--domain-id", std::to_string(TestDomain()), "--namespace", ns},
-      so);
-  dds::ParticipantOptions po;
-  po.domain_id = TestDomain();
-  po.namespace_name = ns;
-  po.role = "cli";
-  po.instance_id = "emissions-test-" + std::to_string(getpid());
-  dds::Participant participant(po);
-  dds::WorkQueue queue;
-  dds::ModelHolder holder(participant, queue, po.instance_id);
+  auto service = SpawnService("hector-emissions", ns);
+  ServiceClient<v1::EmissionsRequest, v1::EmissionsRequestPubSubType,
+                v1::EmissionsReply, v1::EmissionsReplyPubSubType>
+      sc(ns, "emissions", dds::topics::kEmissionsRequest, dds::topics::kEmissionsReply);
+  auto& holder = sc.holder;
+  auto& client = sc.client;
   auto loaded = emissions::LoadCombustor(SourcePath(kCombustor), SourcePath(kCalibration));
   ASSERT_TRUE(loaded.ok());
   auto ref = holder.Add("combustor", "allison-250-c20b", loaded.resolved_text);
   EXPECT_EQ(ref.sha256(), loaded.sha256);
-  dds::ClientOptions o;
-  o.role = "emissions";
-  o.request_topic = dds::topics::kEmissionsRequest;
-  o.reply_topic = dds::topics::kEmissionsReply;
-  o.timeout = 20s;
-  dds::RequestClient<v1::EmissionsRequest, v1::EmissionsRequestPubSubType, v1::EmissionsReply,
-                     v1::EmissionsReplyPubSubType>
-      client(participant, o);
   ASSERT_TRUE(client.WaitForReplicas(1, 10s));
 
   v1::EmissionsRequest req;
@@ -145,7 +125,6 @@ TEST(EmissionsService, BadPointsAndUnknownModelsAreAnsweredWithAStatus) {
   EXPECT_NEAR(w.reply->points()[0].ei_nox_g_per_kg() / r.reply->points()[0].ei_nox_g_per_kg(), 1.0,
               1e-5);
   EXPECT_TRUE(service.running());
-  queue.Stop();
 }
 
 
@@ -168,12 +147,7 @@ std::vector<std::string> EquilibriumCli(const std::string& ns, std::vector<std::
 
 TEST(EquilibriumService, CliThroughTheServiceEqualsInProcessBitForBit) {
   auto ns = UniqueNamespace("equilibrium");
-  auto dir = MakeTempDir();
-  SpawnOptions so;
-  so.stderr_path = dir + "/emissions.log";
-  auto service = ChildProcess::Spawn(
-      {BinPath("hector-emissions"), "--domain-id", std::to_string(TestDomain()), "--namespace", ns},
-      so);
+  auto service = SpawnService("hector-emissions", ns);
   const std::vector<std::vector<std::string>> cases = {
       {"--problem", "hp", "--fuel", "Jet-A(L)", "--phi", "0.9", "--t-in-K", "500", "--p-atm", "7",
        "--json"},
@@ -213,31 +187,15 @@ TEST(EquilibriumService, WithoutAServiceTheCliTimesOutNamingTheNamespace) {
 
 TEST(EquilibriumService, BadPointsAndThermoReferencesAreAnsweredWithAStatus) {
   auto ns = UniqueNamespace("equilibriumbad");
-  auto dir = MakeTempDir();
-  SpawnOptions so;
-  so.stderr_path = dir + "/emissions.log";
-  auto service = ChildProcess::Spawn(
-      {BinPath("hector-emissions"), "--domain-id", std::to_string(TestDomain()), "--namespace", ns},
-      so);
-  dds::ParticipantOptions po;
-  po.domain_id = TestDomain();
-  po.namespace_name = ns;
-  po.role = "cli";
-  po.instance_id = "equilibrium-test-" + std::to_string(getpid());
-  dds::Participant participant(po);
-  dds::WorkQueue queue;
-  dds::ModelHolder holder(participant, queue, po.instance_id);
+  auto service = SpawnService("hector-emissions", ns);
+  ServiceClient<v1::EquilibriumRequest, v1::EquilibriumRequestPubSubType,
+                v1::EquilibriumReply, v1::EquilibriumReplyPubSubType>
+      sc(ns, "emissions", dds::topics::kEquilibriumRequest, dds::topics::kEquilibriumReply);
+  auto& holder = sc.holder;
+  auto& client = sc.client;
   const std::string text = ReadFile(SourcePath("data/thermo/nasa9_cea_subset.inp"));
   auto ref = holder.Add("thermo", "nasa9_cea_subset.inp", text);
   EXPECT_EQ(ref.sha256(), Sha256Hex(text));
-  dds::ClientOptions o;
-  o.role = "emissions";
-  o.request_topic = dds::topics::kEquilibriumRequest;
-  o.reply_topic = dds::topics::kEquilibriumReply;
-  o.timeout = 20s;
-  dds::RequestClient<v1::EquilibriumRequest, v1::EquilibriumRequestPubSubType,
-                     v1::EquilibriumReply, v1::EquilibriumReplyPubSubType>
-      client(participant, o);
   ASSERT_TRUE(client.WaitForReplicas(1, 10s));
 
   v1::EquilibriumRequest req;
@@ -302,7 +260,6 @@ TEST(EquilibriumService, BadPointsAndThermoReferencesAreAnsweredWithAStatus) {
   // Both stop at the CEA convergence test (|Dln T| < 1e-4 in the last step): microkelvin apart.
   EXPECT_NEAR(w.reply->points()[0].T_K(), c.reply->points()[0].T_K(), 1e-3);
   EXPECT_TRUE(service.running());
-  queue.Stop();
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "hector/dds/model_store.hpp"
 #include "hector/dds/request_client.hpp"
 #include "process.hpp"
+#include "service_client.hpp"
 
 namespace hector::test {
 namespace {
@@ -18,12 +19,7 @@ using namespace std::chrono_literals;
 
 TEST(EngineService, ServiceEqualsInProcessBitForBit) {
   auto ns = UniqueNamespace("engine");
-  auto dir = MakeTempDir();
-  SpawnOptions so;
-  so.stderr_path = dir + "/engine.log";
-  auto service = ChildProcess::Spawn(
-      {BinPath("hector-engine"), "--domain-id", std::to_string(TestDomain()), "--namespace", ns},
-      so);
+  auto service = SpawnService("hector-engine", ns);
   std::vector<std::string> cli = {BinPath("hector"), "engine", "--engine",
                                   SourcePath("data/engines/allison-250-c20b.textproto"),
                                   "--power-hp", "400,300,200,100,42", "--altitude-m", "1000",
@@ -56,28 +52,12 @@ TEST(EngineService, ServiceEqualsInProcessBitForBit) {
 
 TEST(EngineService, BadPointsAndUnknownModelsAreAnsweredWithAStatus) {
   auto ns = UniqueNamespace("enginebad");
-  auto dir = MakeTempDir();
-  SpawnOptions so;
-  so.stderr_path = dir + "/engine.log";
-  auto service = ChildProcess::Spawn(
-      {BinPath("hector-engine"), "--domain-id", std::to_string(TestDomain()), "--namespace", ns},
-      so);
-  dds::ParticipantOptions po;
-  po.domain_id = TestDomain();
-  po.namespace_name = ns;
-  po.role = "cli";
-  po.instance_id = "engine-test-" + std::to_string(getpid());
-  dds::Participant participant(po);
-  dds::WorkQueue queue;
-  dds::ModelHolder holder(participant, queue, po.instance_id);
-  dds::ClientOptions o;
-  o.role = "engine";
-  o.request_topic = dds::topics::kEngineRequest;
-  o.reply_topic = dds::topics::kEngineReply;
-  o.timeout = 20s;
-  dds::RequestClient<v1::EngineRequest, v1::EngineRequestPubSubType, v1::EngineReply,
-                     v1::EngineReplyPubSubType>
-      client(participant, o);
+  auto service = SpawnService("hector-engine", ns);
+  ServiceClient<v1::EngineRequest, v1::EngineRequestPubSubType,
+                v1::EngineReply, v1::EngineReplyPubSubType>
+      sc(ns, "engine", dds::topics::kEngineRequest, dds::topics::kEngineReply);
+  auto& holder = sc.holder;
+  auto& client = sc.client;
   ASSERT_TRUE(client.WaitForReplicas(1, 10s));
   // A model that is not an engine document: kBadRequest for every point.
   v1::EngineRequest bad_model;
@@ -104,7 +84,6 @@ TEST(EngineService, BadPointsAndUnknownModelsAreAnsweredWithAStatus) {
   auto r3 = client.Submit(ping).get();
   ASSERT_TRUE(r3.reply);
   EXPECT_EQ(r3.reply->status().code(), v1::kOk);
-  queue.Stop();
   service.Signal(SIGTERM);
   auto code = service.WaitFor(5s);
   ASSERT_TRUE(code.has_value());

@@ -11,6 +11,7 @@
 #include "hector/dds/model_store.hpp"
 #include "hector/dds/request_client.hpp"
 #include "process.hpp"
+#include "service_client.hpp"
 #include "trim_msgsPubSubTypes.h"
 #include "hector/common/units.hpp"
 
@@ -21,11 +22,7 @@ using namespace std::chrono_literals;
 
 TEST(TrimService, ServiceEqualsInProcessBitForBit) {
   auto ns = UniqueNamespace("trim");
-  auto dir = MakeTempDir();
-  SpawnOptions so;
-  so.stderr_path = dir + "/trim.log";
-  auto service = ChildProcess::Spawn(
-      {BinPath("hector-trim"), "--domain-id", std::to_string(TestDomain()), "--namespace", ns}, so);
+  auto service = SpawnService("hector-trim", ns);
   std::vector<std::string> cli = {BinPath("hector"), "trim", "--aircraft",
                                   SourcePath("data/aircraft/bo105.textproto"), "--speed-kt",
                                   "0,30,60,90", "--json", "--domain-id",
@@ -51,31 +48,16 @@ TEST(TrimService, ServiceEqualsInProcessBitForBit) {
 
 TEST(TrimService, BadPointsAndUnknownModelsAreAnsweredWithAStatus) {
   auto ns = UniqueNamespace("trimbad");
-  auto dir = MakeTempDir();
-  SpawnOptions so;
-  so.stderr_path = dir + "/trim.log";
-  auto service = ChildProcess::Spawn(
-      {BinPath("hector-trim"), "--domain-id", std::to_string(TestDomain()), "--namespace", ns}, so);
-  dds::ParticipantOptions po;
-  po.domain_id = TestDomain();
-  po.namespace_name = ns;
-  po.role = "cli";
-  po.instance_id = "trim-test-" + std::to_string(getpid());
-  dds::Participant participant(po);
-  dds::WorkQueue queue;
-  dds::ModelHolder holder(participant, queue, po.instance_id);
+  auto service = SpawnService("hector-trim", ns);
+  ServiceClient<v1::TrimRequest, v1::TrimRequestPubSubType,
+                v1::TrimReply, v1::TrimReplyPubSubType>
+      sc(ns, "trim", dds::topics::kTrimRequest, dds::topics::kTrimReply);
+  auto& holder = sc.holder;
+  auto& client = sc.client;
   std::ifstream in(SourcePath("data/aircraft/bo105.textproto"));
   std::stringstream text;
   text << in.rdbuf();
   auto ref = holder.Add("aircraft", "bo105", text.str());
-  dds::ClientOptions o;
-  o.role = "trim";
-  o.request_topic = dds::topics::kTrimRequest;
-  o.reply_topic = dds::topics::kTrimReply;
-  o.timeout = 20s;
-  dds::RequestClient<v1::TrimRequest, v1::TrimRequestPubSubType, v1::TrimReply,
-                     v1::TrimReplyPubSubType>
-      client(participant, o);
   ASSERT_TRUE(client.WaitForReplicas(1, 10s));
 
   v1::TrimRequest req;
@@ -110,7 +92,6 @@ TEST(TrimService, BadPointsAndUnknownModelsAreAnsweredWithAStatus) {
   ASSERT_EQ(w.status.code, StatusCode::kOk) << w.status.message;
   EXPECT_LE(w.reply->points()[0].iterations(), r.reply->points()[0].iterations());
   EXPECT_TRUE(service.running());
-  queue.Stop();
 }
 
 }  // namespace

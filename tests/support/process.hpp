@@ -68,5 +68,14 @@ inline int TestDomain() {
 std::string UniqueNamespace(const std::string& tag);
 /// A fresh temporary directory.
 std::string MakeTempDir();
+/// Starts a hector service executable (build/bin/<executable>) in namespace `ns` on this test's
+/// domain, its stderr in <fresh temp dir>/<executable>.log. Inline: TestDomain() is the test
+/// target's.
+inline ChildProcess SpawnService(const std::string& executable, const std::string& ns) {
+  SpawnOptions so;
+  so.stderr_path = MakeTempDir() + "/" + executable + ".log";
+  return ChildProcess::Spawn(
+      {BinPath(executable), "--domain-id", std::to_string(TestDomain()), "--namespace", ns}, so);
+}
 
 }  // namespace hector::test
