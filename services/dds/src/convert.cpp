@@ -70,4 +70,15 @@ ReplyHeader FromWire(const v1::ReplyHeader& w) {
   return {FromWire(w.request()), w.server_instance()};
 }
 
+v1::SolverSummary SummaryToWire(v1::Termination termination, int iterations, double final_residual,
+                                double wall_time_s, const std::string& message) {
+  v1::SolverSummary w;
+  w.termination(termination);
+  w.iterations(static_cast<std::uint32_t>(iterations));
+  w.final_residual(final_residual);
+  w.wall_time_s(wall_time_s);
+  w.message(message);
+  return w;
+}
+
 }  // namespace hector::dds

@@ -18,27 +18,6 @@ void AnswerAll(const v1::EmissionsRequest& request, v1::EmissionsReply& reply, c
 
 }  // namespace
 
-v1::SolverSummary SummaryToWire(Termination termination, int iterations, double final_residual,
-                                double wall_time_s, const std::string& message) {
-  v1::SolverSummary w;
-  switch (termination) {
-    case Termination::kConverged:
-      w.termination(v1::kTerminationConverged);
-      break;
-    case Termination::kNoConvergence:
-      w.termination(v1::kTerminationNoConvergence);
-      break;
-    case Termination::kFailure:
-      w.termination(v1::kTerminationFailure);
-      break;
-  }
-  w.iterations(static_cast<std::uint32_t>(iterations));
-  w.final_residual(final_residual);
-  w.wall_time_s(wall_time_s);
-  w.message(message);
-  return w;
-}
-
 Status SolveEmissionsBatch(const CombustorModel& model, const v1::EmissionsRequest& request,
                            v1::EmissionsReply& reply) {
   ChainOptions options;
@@ -100,8 +79,9 @@ Status SolveEmissionsBatch(const CombustorModel& model, const v1::EmissionsReque
     }
     out.converged(r.summary.converged());
     out.iterations(static_cast<std::uint32_t>(r.summary.iterations));
-    out.summary(SummaryToWire(r.summary.termination, r.summary.iterations,
-                              r.summary.final_residual, wall, r.summary.message));
+    out.summary(dds::SummaryToWire(dds::TerminationToWire(r.summary.termination),
+                                   r.summary.iterations, r.summary.final_residual, wall,
+                                   r.summary.message));
     out.status(dds::ToWire(status));
     batch.Add(status);
   }

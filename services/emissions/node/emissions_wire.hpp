@@ -15,10 +15,6 @@ namespace hector::emissions {
 /// solver failures), never thrown. Solver caps: options.max_iterations -> the equilibrium
 /// iteration cap, options.tolerance -> the equilibrium composition tolerance (0 = defaults);
 /// wall_time_cap_s is not used (one point takes about 1.5 ms).
-/// The wire summary of an emissions-core solver (chain or equilibrium) result.
-v1::SolverSummary SummaryToWire(Termination termination, int iterations, double final_residual,
-                                double wall_time_s, const std::string& message);
-
 Status SolveEmissionsBatch(const CombustorModel& model, const v1::EmissionsRequest& request,
                            v1::EmissionsReply& reply);
 

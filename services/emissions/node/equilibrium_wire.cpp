@@ -8,7 +8,6 @@
 #include <string>
 #include <vector>
 
-#include "emissions_wire.hpp"
 #include "hector/common/errors.hpp"
 #include "hector/dds/convert.hpp"
 #include "hector/emissions/equilibrium.hpp"
@@ -115,8 +114,9 @@ Status SolveEquilibriumBatch(const ThermoDatabase& db, const v1::EquilibriumRequ
       out.X().assign(x.begin(), x.end());
       out.converged(summary.converged());
       out.iterations(static_cast<std::uint32_t>(summary.iterations));
-      out.summary(SummaryToWire(
-          summary.termination, summary.iterations, summary.final_residual, wall,
+      out.summary(dds::SummaryToWire(
+          dds::TerminationToWire(summary.termination), summary.iterations,
+          summary.final_residual, wall,
           note.empty() ? summary.message
                        : (summary.message.empty() ? note : summary.message + "; " + note)));
       if (summary.converged()) {

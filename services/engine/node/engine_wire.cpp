@@ -11,20 +11,6 @@ namespace hector::engine {
 
 namespace {
 
-v1::SolverSummary ToWire(const Summary& s, double wall_time_s) {
-  v1::SolverSummary w;
-  switch (s.status) {
-    case Summary::Status::kConverged: w.termination(v1::kTerminationConverged); break;
-    case Summary::Status::kNoConvergence: w.termination(v1::kTerminationNoConvergence); break;
-    case Summary::Status::kFailure: w.termination(v1::kTerminationFailure); break;
-  }
-  w.iterations(static_cast<std::uint32_t>(s.iterations));
-  w.final_residual(s.final_residual);
-  w.wall_time_s(wall_time_s);
-  w.message(s.message);
-  return w;
-}
-
 v1::ComponentPoint ToWire(const ComponentOperatingPoint& c) {
   v1::ComponentPoint w;
   w.name(c.name);
@@ -113,7 +99,9 @@ Status SolveEngineBatch(const EngineModel& engine, const v1::EngineRequest& requ
       out.converged(r.converged());
       out.iterations(static_cast<std::uint32_t>(r.summary.iterations));
       out.flags(r.flags);
-      out.summary(ToWire(r.summary, wall));
+      out.summary(dds::SummaryToWire(dds::TerminationToWire(r.summary.status),
+                                      r.summary.iterations, r.summary.final_residual, wall,
+                                      r.summary.message));
       out.warm_start().assign(r.unknowns.begin(), r.unknowns.end());
       if (!r.converged()) {
         status = {r.summary.status == Summary::Status::kNoConvergence ? StatusCode::kNoConvergence

@@ -23,20 +23,6 @@ std::string OneLine(const std::string& lines) {
   return out;
 }
 
-v1::SolverSummary ToWire(const Summary& s, double wall_time_s) {
-  v1::SolverSummary w;
-  switch (s.status) {
-    case Summary::Status::kConverged: w.termination(v1::kTerminationConverged); break;
-    case Summary::Status::kNoConvergence: w.termination(v1::kTerminationNoConvergence); break;
-    case Summary::Status::kFailure: w.termination(v1::kTerminationFailure); break;
-  }
-  w.iterations(static_cast<std::uint32_t>(s.iterations));
-  w.final_residual(s.final_residual);
-  w.wall_time_s(wall_time_s);
-  w.message(s.message);
-  return w;
-}
-
 }  // namespace
 
 Status SolveTrimBatch(const AircraftModel& aircraft, const v1::TrimRequest& request,
@@ -114,7 +100,9 @@ Status SolveTrimBatch(const AircraftModel& aircraft, const v1::TrimRequest& requ
         out.converged(r.converged());
         out.iterations(static_cast<std::uint32_t>(r.summary.iterations));
         out.flags(r.flags);
-        out.summary(ToWire(r.summary, wall));
+        out.summary(dds::SummaryToWire(dds::TerminationToWire(r.summary.status),
+                                        r.summary.iterations, r.summary.final_residual, wall,
+                                        r.summary.message));
         // A converged point outside the envelope (above MTOW, VNE, power available) keeps the
         // flag reasons in its summary message: the numbers are right, the point is not flyable.
         if (r.converged() && r.flags != 0 && !r.reasons.empty()) {

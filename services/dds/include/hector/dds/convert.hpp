@@ -1,6 +1,8 @@
 #pragma once
 // Conversions between the plain hector types (services/common) and the generated v1 wire types.
 #include "hector/common/status.hpp"
+#include <string>
+
 #include "hector_common.h"
 
 namespace hector::dds {
@@ -17,5 +19,21 @@ RequestHeader FromWire(const v1::RequestHeader& header);
 
 v1::ReplyHeader ToWire(const ReplyHeader& header);
 ReplyHeader FromWire(const v1::ReplyHeader& header);
+
+/// A core solver's termination on the wire: any enum with kConverged, kNoConvergence and
+/// kFailure (trim and engine Summary::Status, emissions Termination).
+template <class CoreTermination>
+v1::Termination TerminationToWire(CoreTermination t) {
+  switch (t) {
+    case CoreTermination::kConverged: return v1::kTerminationConverged;
+    case CoreTermination::kNoConvergence: return v1::kTerminationNoConvergence;
+    case CoreTermination::kFailure: return v1::kTerminationFailure;
+  }
+  return v1::kTerminationFailure;
+}
+
+/// The wire summary of one solve (architecture §3 Summary).
+v1::SolverSummary SummaryToWire(v1::Termination termination, int iterations, double final_residual,
+                                double wall_time_s, const std::string& message);
 
 }  // namespace hector::dds
