@@ -31,6 +31,19 @@ class Collector final : public gp::io::ErrorCollector {
 };
 }  // namespace
 
+bool ParseTextFormat(const std::string& file, const std::string& text, gp::Message* message,
+                     gp::TextFormat::ParseInfoTree* tree, Diagnostics* out) {
+  Collector collector(file, out);
+  gp::TextFormat::Parser parser;
+  parser.RecordErrorsTo(&collector);
+  parser.WriteLocationsTo(tree);
+  if (parser.ParseFromString(text, message)) return true;
+  if (!HasErrors(*out)) {
+    out->push_back({Diagnostic::Severity::kError, {file, 0, 0}, "", "text-format parse failed"});
+  }
+  return false;
+}
+
 std::string ProtoMessageLine(const std::string& text) {
   std::istringstream in(text);
   std::string line;
@@ -84,17 +97,7 @@ LoadedDocument ParseDocument(const std::string& path, const std::string& text,
   std::unique_ptr<gp::Message> message(
       gp::MessageFactory::generated_factory()->GetPrototype(dt.descriptor)->New());
   gp::TextFormat::ParseInfoTree tree;
-  Collector collector(path, &doc.diagnostics);
-  gp::TextFormat::Parser parser;
-  parser.RecordErrorsTo(&collector);
-  parser.WriteLocationsTo(&tree);
-  if (!parser.ParseFromString(text, message.get())) {
-    if (!HasErrors(doc.diagnostics)) {
-      doc.diagnostics.push_back(
-          {Diagnostic::Severity::kError, {path, 0, 0}, "", "text-format parse failed"});
-    }
-    return doc;
-  }
+  if (!ParseTextFormat(path, text, message.get(), &tree, &doc.diagnostics)) return doc;
   Checker root(path, dt.descriptor, &tree, &doc.diagnostics, "", {path, 1, 1});
   const auto* header_field = dt.descriptor->FindFieldByName("header");
   if (header_field != nullptr) {

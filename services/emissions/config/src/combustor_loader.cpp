@@ -27,21 +27,6 @@ using config::Diagnostics;
 
 namespace {
 
-class Collector final : public gp::io::ErrorCollector {
- public:
-  Collector(std::string file, Diagnostics* out) : file_(std::move(file)), out_(out) {}
-  void AddError(int line, gp::io::ColumnNumber column, const std::string& message) override {
-    out_->push_back({Diagnostic::Severity::kError, {file_, line + 1, column + 1}, "", message});
-  }
-  void AddWarning(int line, gp::io::ColumnNumber column, const std::string& message) override {
-    out_->push_back({Diagnostic::Severity::kWarning, {file_, line + 1, column + 1}, "", message});
-  }
-
- private:
-  std::string file_;
-  Diagnostics* out_;
-};
-
 bool ReadFile(const std::string& path, std::string* text) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return false;
@@ -72,15 +57,7 @@ bool Parse(const std::string& file, const std::string& text, gp::Message* m,
           "value " + type + " violates: a " + m->GetDescriptor()->full_name() + " document");
     return false;
   }
-  Collector collector(file, d);
-  gp::TextFormat::Parser parser;
-  parser.RecordErrorsTo(&collector);
-  parser.WriteLocationsTo(tree);
-  if (!parser.ParseFromString(text, m)) {
-    if (!config::HasErrors(*d)) Error(d, file, 0, "", "text-format parse failed");
-    return false;
-  }
-  return true;
+  return config::ParseTextFormat(file, text, m, tree, d);
 }
 
 void CheckHeader(const gp::Message& m, const std::string& kind, Checker& c) {

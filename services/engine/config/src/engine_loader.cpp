@@ -25,21 +25,6 @@ namespace {
 constexpr const char* kEngineType = "hector.doc.Engine";
 constexpr const char* kCalibrationType = "hector.doc.EngineCalibration";
 
-class Collector final : public gp::io::ErrorCollector {
- public:
-  Collector(std::string file, Diagnostics* out) : file_(std::move(file)), out_(out) {}
-  void AddError(int line, gp::io::ColumnNumber column, const std::string& message) override {
-    out_->push_back({Diagnostic::Severity::kError, {file_, line + 1, column + 1}, "", message});
-  }
-  void AddWarning(int line, gp::io::ColumnNumber column, const std::string& message) override {
-    out_->push_back({Diagnostic::Severity::kWarning, {file_, line + 1, column + 1}, "", message});
-  }
-
- private:
-  std::string file_;
-  Diagnostics* out_;
-};
-
 void Error(Diagnostics* d, const std::string& file, const std::string& field,
            const std::string& message) {
   d->push_back({Diagnostic::Severity::kError, {file, 1, 1}, field, message});
@@ -51,20 +36,6 @@ bool ReadFile(const std::string& path, std::string* text) {
   std::ostringstream buf;
   buf << in.rdbuf();
   *text = buf.str();
-  return true;
-}
-
-// Parses text-format `text` into `msg`; syntax errors go to `diags`.
-bool ParseText(const std::string& file, const std::string& text, gp::Message* msg,
-               gp::TextFormat::ParseInfoTree* tree, Diagnostics* diags) {
-  Collector collector(file, diags);
-  gp::TextFormat::Parser parser;
-  parser.RecordErrorsTo(&collector);
-  parser.WriteLocationsTo(tree);
-  if (!parser.ParseFromString(text, msg)) {
-    if (!config::HasErrors(*diags)) Error(diags, file, "", "text-format parse failed");
-    return false;
-  }
   return true;
 }
 
@@ -102,7 +73,7 @@ bool LoadCalibrationDoc(const std::string& path, doc::EngineCalibration* cal, Di
   }
   if (!CheckProtoLine(path, text, kCalibrationType, d)) return false;
   gp::TextFormat::ParseInfoTree tree;
-  if (!ParseText(path, text, cal, &tree, d)) return false;
+  if (!config::ParseTextFormat(path, text, cal, &tree, d)) return false;
   config::Checker c(path, cal->GetDescriptor(), &tree, d, "", {path, 1, 1});
   c.Check(cal->has_header(), "header", "", "every document starts with a header");
   if (cal->has_header()) {
@@ -275,7 +246,7 @@ bool ReadEngine(const std::string& path, doc::Engine* e, gp::TextFormat::ParseIn
     return false;
   }
   if (!CheckProtoLine(path, text, kEngineType, d)) return false;
-  if (!ParseText(path, text, e, tree, d)) return false;
+  if (!config::ParseTextFormat(path, text, e, tree, d)) return false;
   if (!e->calibration_file().empty()) {
     *calibration_path = (std::filesystem::path(DirOf(path)) / e->calibration_file()).string();
     doc::EngineCalibration cal;
@@ -328,7 +299,7 @@ LoadedEngine ParseEngineModel(const std::string& name, const std::string& text,
   if (!CheckProtoLine(name, text, kEngineType, &out.diagnostics)) return out;
   doc::Engine e;
   gp::TextFormat::ParseInfoTree tree;
-  if (!ParseText(name, text, &e, &tree, &out.diagnostics)) return out;
+  if (!config::ParseTextFormat(name, text, &e, &tree, &out.diagnostics)) return out;
   auto converted = Convert(e, tree, name, base_dir, true, &out.diagnostics);
   out.targets = converted.targets;
   if (!converted.definition) return out;

@@ -1,5 +1,6 @@
 #pragma once
 #include <google/protobuf/message.h>
+#include <google/protobuf/text_format.h>
 
 #include <map>
 #include <memory>
@@ -22,6 +23,14 @@ struct LoadedDocument {
 /// The type named by the document's `# proto-message: <Type>` line (first comment lines), or "".
 /// A bare name (Mission) means hector.doc.Mission.
 std::string ProtoMessageLine(const std::string& text);
+
+/// Parses text-format `text` (of `file`, for the messages) into `message`, recording field
+/// locations in `tree`. Syntax errors become diagnostics with file:line:column; false when the
+/// text does not parse. The one parser of every document loader (missions, aircraft, engines,
+/// combustors, calibrations).
+bool ParseTextFormat(const std::string& file, const std::string& text,
+                     google::protobuf::Message* message,
+                     google::protobuf::TextFormat::ParseInfoTree* tree, Diagnostics* out);
 
 /// Reads and parses a text-format document and runs the semantic validator registered for its
 /// type. `type` overrides the `# proto-message:` line. Never throws for a bad document: every
