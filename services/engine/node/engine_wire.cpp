@@ -29,13 +29,7 @@ Status SolveEngineBatch(const EngineModel& engine, const v1::EngineRequest& requ
                         v1::EngineReply& reply) {
   Options options;
   // Solver caps travel in the request (0 = the core's default).
-  if (request.options().max_iterations() > 0) {
-    options.max_iterations = static_cast<int>(request.options().max_iterations());
-  }
-  if (request.options().wall_time_cap_s() > 0.0) {
-    options.max_wall_time_s = request.options().wall_time_cap_s();
-  }
-  if (request.options().tolerance() > 0.0) options.tolerance = request.options().tolerance();
+  dds::ApplySolverCaps(request.options(), &options);
   std::string why;
   reply.points().resize(request.points().size());
   if (!options.IsValid(&why)) {

@@ -39,13 +39,7 @@ Status SolveTrimBatch(const AircraftModel& aircraft, const v1::TrimRequest& requ
     }
   }
   // Solver caps travel in the request (0 = the core's default).
-  if (request.options().max_iterations() > 0) {
-    options.max_iterations = static_cast<int>(request.options().max_iterations());
-  }
-  if (request.options().wall_time_cap_s() > 0.0) {
-    options.max_wall_time_s = request.options().wall_time_cap_s();
-  }
-  if (request.options().tolerance() > 0.0) options.tolerance = request.options().tolerance();
+  dds::ApplySolverCaps(request.options(), &options);
   std::string why;
   if (!options.IsValid(&why)) {
     Status bad{StatusCode::kBadRequest, "solver options: " + why};

@@ -32,6 +32,15 @@ v1::Termination TerminationToWire(CoreTermination t) {
   return v1::kTerminationFailure;
 }
 
+/// The solver caps of a request (0 = keep the core's default) applied to a core's Options with
+/// max_iterations, max_wall_time_s and tolerance (trim, engine).
+template <class CoreOptions>
+void ApplySolverCaps(const v1::SolverOptions& caps, CoreOptions* options) {
+  if (caps.max_iterations() > 0) options->max_iterations = static_cast<int>(caps.max_iterations());
+  if (caps.wall_time_cap_s() > 0.0) options->max_wall_time_s = caps.wall_time_cap_s();
+  if (caps.tolerance() > 0.0) options->tolerance = caps.tolerance();
+}
+
 /// The wire summary of one solve (architecture §3 Summary).
 v1::SolverSummary SummaryToWire(v1::Termination termination, int iterations, double final_residual,
                                 double wall_time_s, const std::string& message);
