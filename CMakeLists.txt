@@ -11,6 +11,17 @@ list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake /usr/share/cmake/geogr
 option(HECTOR_WERROR "Treat warnings as errors on project targets" OFF)
 option(HECTOR_BUILD_TESTS "Build the test suite" ON)
 option(HECTOR_BUILD_BENCHMARKS "Build the benchmarks" OFF)
+option(HECTOR_CCACHE "Compile through ccache when it is installed" ON)
+
+# ccache (Debian package, installed by deploy/install-deps.sh): a rebuild of unchanged sources, in
+# this tree or another clone or worktree under the same parent (base_dir), is a cache hit.
+find_program(HECTOR_CCACHE_PROGRAM ccache)
+if(HECTOR_CCACHE AND HECTOR_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  get_filename_component(hector_ccache_base ${PROJECT_SOURCE_DIR}/.. ABSOLUTE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${hector_ccache_base}
+      CCACHE_NOHASHDIR=true ${HECTOR_CCACHE_PROGRAM})
+  message(STATUS "ccache: ${HECTOR_CCACHE_PROGRAM} (base_dir ${hector_ccache_base})")
+endif()
 
 include(HectorWarnings)
 include(HectorSanitizers)

@@ -7,6 +7,8 @@ set -euo pipefail
 packages=(
   # toolchain
   build-essential cmake ninja-build git pkg-config
+  # compiler cache: rebuilds of unchanged sources (clones, worktrees) are cache hits
+  ccache
   # middleware: Fast DDS 2.9, Fast CDR, the IDL generator and its Java runtime, the fastdds tool
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools default-jre-headless
   # numerics and models

@@ -1,14 +1,22 @@
 #include "hector/mission/performance.hpp"
 
+#include <atomic>
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <future>
 #include <limits>
+#include <map>
+#include <mutex>
+#include <thread>
 
 #include "hector/common/units.hpp"
 
 namespace hector::mission {
 
 namespace {
+
+constexpr double kGravity_m_per_s2 = 9.80665;
 
 FlightPointQuery Query(const PerformanceCurveRequest& r, double airspeed_kt) {
   FlightPointQuery q;
@@ -19,6 +27,9 @@ FlightPointQuery Query(const PerformanceCurveRequest& r, double airspeed_kt) {
   q.height_agl_m = -1.0;  // out of ground effect
   return q;
 }
+
+void FindMaxLevelSpeed(TrimPort& trim, EnginePort& engine, int engine_count, PerformanceCurve& c);
+void FindMaxRateOfClimb(TrimPort& trim, EnginePort& engine, int engine_count, PerformanceCurve& c);
 
 }  // namespace
 
@@ -136,7 +147,390 @@ PerformanceCurve EvaluatePerformanceCurve(TrimPort& trim, EnginePort& engine, in
   // A flagged hover (e.g. power above available) keeps its value with the reason.
   if (h.at(0).ok) c.hover_fuel_flow_kg_per_h = hp.fuel_flow_kg_per_h;
   c.hover_reason = hp.reason;
+  if (request.power_limits) {
+    FindMaxLevelSpeed(trim, engine, engine_count, c);
+    if (c.vbe) {
+      FindMaxRateOfClimb(trim, engine, engine_count, c);
+    } else {
+      c.rate_of_climb_reason = "no Vbe";
+    }
+  }
   return c;
+}
+
+PowerAvailable EvaluatePowerAvailable(EnginePort& engine, int engine_count, const std::string& rating,
+                                      double transmission_per_engine_W, double altitude_m,
+                                      double mach, double isa_dev_K) {
+  PowerAvailable out;
+  RatingQuery q;
+  q.rating = rating;
+  q.altitude_m = altitude_m;
+  q.mach = mach;
+  q.isa_dev_K = isa_dev_K;
+  const auto answers = engine.SubmitRating({q}).get();
+  const auto& a = answers.at(0);
+  if (!a.ok) {
+    out.message = "engine " + rating + " rating: " + a.message;
+    return out;
+  }
+  double per_engine = a.shaft_power_W;
+  out.limited_by = "engine:" + a.limiting;
+  if (transmission_per_engine_W > 0.0 && transmission_per_engine_W <= per_engine) {
+    per_engine = transmission_per_engine_W;
+    out.limited_by = "transmission";
+  }
+  out.ok = true;
+  out.total_W = engine_count * per_engine;
+  return out;
+}
+
+namespace {
+
+/// One level-flight point with its maximum-continuous power available (the trim's own
+/// power-above-available flag is ignored: the study compares with its own power available).
+struct PowerPoint {
+  bool ok = false;       // trimmed and power available known
+  bool above_vne = false;
+  std::string reason;
+  double required_W = 0.0;
+  double excess_W = 0.0;
+  std::string limited_by;
+};
+
+PowerPoint EvaluatePowerPoint(TrimPort& trim, EnginePort& engine, int engine_count,
+                              const PerformanceCurveRequest& r, double kt) {
+  PowerPoint p;
+  const auto a = EvaluateFlightPoints(trim, engine, engine_count, {Query(r, kt)}).at(0);
+  if (!a.trim.ok || !a.trim.converged) {
+    p.reason = a.message.empty() ? a.trim.message : a.message;
+    return p;
+  }
+  p.above_vne = (a.trim.flags & 2u) != 0u;  // trim::kFlagAboveVne
+  const auto pa = EvaluatePowerAvailable(engine, engine_count, "max-continuous",
+                                         r.transmission_mcp_per_engine_W, r.altitude_m, a.mach,
+                                         r.isa_dev_K);
+  if (!pa.ok) {
+    p.reason = pa.message;
+    return p;
+  }
+  p.ok = true;
+  p.required_W = a.trim.total_power_W;
+  p.excess_W = pa.total_W - p.required_W;
+  p.limited_by = pa.limited_by;
+  return p;
+}
+
+/// Maximum level speed at maximum continuous power: from the fastest grid point with power to
+/// spare, step up until the power runs out (or VNE, or the trim fails), then bisect.
+void FindMaxLevelSpeed(TrimPort& trim, EnginePort& engine, int engine_count, PerformanceCurve& c) {
+  const auto& r = c.request;
+  auto eval = [&](double kt) { return EvaluatePowerPoint(trim, engine, engine_count, r, kt); };
+  // The fastest grid speed that trims inside VNE with power to spare.
+  double lo = -1.0;
+  PowerPoint plo;
+  for (auto it = c.points.rbegin(); it != c.points.rend(); ++it) {
+    const auto p = eval(it->airspeed_kt);
+    if (p.ok && !p.above_vne && p.excess_W >= 0.0) {
+      lo = it->airspeed_kt;
+      plo = p;
+      break;
+    }
+    if (p.ok && !p.above_vne) continue;  // above the power at this speed: look slower
+  }
+  if (lo < 0.0) {
+    c.max_speed_reason = "no grid speed trims inside VNE with power to spare at maximum continuous power";
+    c.max_speed_limited_by = "power";
+    return;
+  }
+  const double step = c.points.size() > 1 ? c.points[1].airspeed_kt - c.points[0].airspeed_kt : 5.0;
+  double hi = lo;
+  PowerPoint phi;
+  for (;;) {
+    hi = std::min(hi + step, r.max_speed_search_limit_kt);
+    phi = eval(hi);
+    if (!phi.ok || phi.above_vne || phi.excess_W < 0.0) break;
+    lo = hi;
+    plo = phi;
+    if (hi >= r.max_speed_search_limit_kt) {
+      c.max_speed_kt = lo;
+      c.max_speed_limited_by = "search-bound";
+      c.max_speed_reason = "power to spare at the search limit";
+      return;
+    }
+  }
+  // Bisect on "trims inside VNE with power to spare".
+  while (hi - lo > r.search_tolerance_kt) {
+    const double mid = 0.5 * (lo + hi);
+    const auto p = eval(mid);
+    if (p.ok && !p.above_vne && p.excess_W >= 0.0) {
+      lo = mid;
+      plo = p;
+    } else {
+      hi = mid;
+      phi = p;
+    }
+  }
+  c.max_speed_kt = lo;
+  if (!phi.ok) {
+    c.max_speed_limited_by = "trim";
+    c.max_speed_reason = phi.reason;
+  } else if (phi.above_vne) {
+    c.max_speed_limited_by = "vne";
+  } else {
+    c.max_speed_limited_by = phi.limited_by;
+  }
+}
+
+/// Maximum rate of climb at Vbe: the climb rate at which the trimmed power required equals the
+/// maximum-continuous power available (secant from the energy estimate excess / (m g)).
+void FindMaxRateOfClimb(TrimPort& trim, EnginePort& engine, int engine_count, PerformanceCurve& c) {
+  const auto& r = c.request;
+  const double kt = c.vbe->airspeed_kt;
+  const auto level = EvaluateFlightPoints(trim, engine, engine_count, {Query(r, kt)}).at(0);
+  if (!level.trim.ok || !level.trim.converged) {
+    c.rate_of_climb_reason = "level flight at Vbe does not trim: " + level.message;
+    return;
+  }
+  const auto pa = EvaluatePowerAvailable(engine, engine_count, "max-continuous",
+                                         r.transmission_mcp_per_engine_W, r.altitude_m, level.mach,
+                                         r.isa_dev_K);
+  c.mcp_at_vbe = pa;
+  if (!pa.ok) {
+    c.rate_of_climb_reason = pa.message;
+    return;
+  }
+  const double excess = pa.total_W - level.trim.total_power_W;
+  if (excess <= 0.0) {
+    c.max_rate_of_climb_m_per_s = 0.0;
+    c.rate_of_climb_reason = "no excess power at Vbe";
+    return;
+  }
+  const double v_m_per_s = kt * units::kMetresPerSecondPerKnot;
+  // g(Vc) = required(Vc) - available; g(0) < 0.
+  auto g = [&](double vc) -> std::optional<double> {
+    auto q = Query(r, kt);
+    q.climb_rate_m_per_s = vc;
+    const auto a = EvaluateFlightPoints(trim, engine, engine_count, {q}).at(0);
+    if (!a.trim.ok || !a.trim.converged) return std::nullopt;
+    return a.trim.total_power_W - pa.total_W;
+  };
+  double x0 = 0.0, g0 = -excess;
+  double x1 = std::min(excess / (r.gross_mass_kg * kGravity_m_per_s2), 0.9 * v_m_per_s);
+  auto g1o = g(x1);
+  if (!g1o) {
+    c.rate_of_climb_reason = "the climb at the energy estimate does not trim";
+    return;
+  }
+  double g1 = *g1o;
+  for (int it = 0; it < 30 && std::abs(x1 - x0) > r.climb_tolerance_m_per_s; ++it) {
+    if (g1 == g0) break;
+    double x2 = x1 - g1 * (x1 - x0) / (g1 - g0);
+    x2 = std::clamp(x2, 0.0, 0.95 * v_m_per_s);
+    const auto g2 = g(x2);
+    if (!g2) {
+      c.rate_of_climb_reason = "a climb iterate does not trim";
+      return;
+    }
+    x0 = x1, g0 = g1, x1 = x2, g1 = *g2;
+  }
+  if (std::abs(x1 - x0) > r.climb_tolerance_m_per_s) {
+    c.rate_of_climb_reason = "the climb-rate secant did not converge";
+    return;
+  }
+  c.max_rate_of_climb_m_per_s = x1;
+}
+
+/// Illinois regula falsi for the highest altitude with f(h) >= 0, f decreasing.
+CeilingValue SolveCeiling(const std::function<std::optional<std::pair<double, std::string>>(double)>& f,
+                          const HoverCeilingRequest& r) {
+  CeilingValue out;
+  auto eval = [&](double h) {
+    ++out.evaluations;
+    return f(h);
+  };
+  const auto f0 = eval(0.0);
+  if (!f0) {
+    out.reason = "hover at sea level does not trim";
+    return out;
+  }
+  if (f0->first < 0.0) {
+    out.reason = "power required to hover at sea level is above the power available by " +
+                 std::to_string(-f0->first / 1e3) + " kW (" + f0->second + ")";
+    out.limited_by = f0->second;
+    return out;
+  }
+  double a = 0.0, fa = f0->first;
+  double b = r.max_altitude_m;
+  auto fbo = eval(b);
+  if (fbo && fbo->first >= 0.0) {
+    out.altitude_m = b;
+    out.limited_by = "search-bound";
+    out.reason = "hovers at the search bound";
+    return out;
+  }
+  // Where the hover fails to trim (rotor stall high up) the aircraft cannot hover: bisect to a
+  // trimmable upper end first.
+  while (!fbo && b - a > r.tolerance_m && out.evaluations < r.max_evaluations) {
+    const double m = 0.5 * (a + b);
+    const auto fm = eval(m);
+    if (fm && fm->first >= 0.0) {
+      a = m, fa = fm->first;
+    } else {
+      b = m, fbo = fm;
+    }
+  }
+  std::string limited_by = f0->second;
+  if (!fbo) {
+    out.altitude_m = a;
+    out.limited_by = "trim";
+    out.reason = "hover does not trim above " + std::to_string(a) + " m";
+    return out;
+  }
+  double fb = fbo->first;
+  int side = 0;
+  while (b - a > r.tolerance_m && out.evaluations < r.max_evaluations) {
+    double m = b - fb * (b - a) / (fb - fa);
+    // Keep the iterate inside the bracket (and move at least a tolerance from the ends).
+    m = std::clamp(m, a + 0.5 * r.tolerance_m, b - 0.5 * r.tolerance_m);
+    const auto fm = eval(m);
+    if (!fm || fm->first < 0.0) {
+      b = m;
+      fb = fm ? fm->first : fb;
+      if (side == -1) fa *= 0.5;
+      side = -1;
+    } else {
+      a = m;
+      fa = fm->first;
+      limited_by = fm->second;
+      if (side == 1) fb *= 0.5;
+      side = 1;
+    }
+    if (fm && std::abs(fm->first) < 1.0) {  // within 1 W of the power available
+      a = b = m;
+      limited_by = fm->second;
+    }
+  }
+  if (b - a > r.tolerance_m) {
+    out.reason = "the ceiling search did not converge in " + std::to_string(out.evaluations) + " evaluations";
+    return out;
+  }
+  out.altitude_m = a;
+  out.limited_by = limited_by;
+  return out;
+}
+
+}  // namespace
+
+HoverCeiling EvaluateHoverCeiling(TrimPort& trim, EnginePort& engine,
+                                  const PerformanceStudyRequest& study,
+                                  const HoverCeilingRequest& request) {
+  HoverCeiling c;
+  c.request = request;
+  // Take-off power available at an altitude (static: Mach 0), cached per altitude within this
+  // ceiling (the ends of the brackets are shared by the six searches).
+  std::map<double, PowerAvailable> available;
+  auto power_available = [&](double h) -> const PowerAvailable& {
+    auto it = available.find(h);
+    if (it == available.end()) {
+      it = available
+               .emplace(h, EvaluatePowerAvailable(engine, study.engine_count, "take-off",
+                                                  study.transmission_takeoff_per_engine_W, h, 0.0,
+                                                  request.isa_dev_K))
+               .first;
+    }
+    return it->second;
+  };
+  auto search = [&](double skid_height_m, double power_scale) {
+    return SolveCeiling(
+        [&](double h) -> std::optional<std::pair<double, std::string>> {
+          FlightPointQuery q;
+          q.altitude_m = h;
+          q.isa_dev_K = request.isa_dev_K;
+          q.gross_mass_kg = request.gross_mass_kg;
+          q.height_agl_m = skid_height_m;
+          const auto a = EvaluateFlightPoints(trim, engine, study.engine_count, {q}).at(0);
+          if (!a.trim.ok || !a.trim.converged) return std::nullopt;
+          const auto& pa = power_available(h);
+          if (!pa.ok) return std::nullopt;
+          return std::make_pair(pa.total_W - power_scale * a.trim.total_power_W, pa.limited_by);
+        },
+        request);
+  };
+  c.oge = search(-1.0, 1.0);
+  c.ige = search(request.ige_skid_height_m, 1.0);
+  c.oge_power_minus5 = search(-1.0, 0.95);
+  c.oge_power_plus5 = search(-1.0, 1.05);
+  c.ige_power_minus5 = search(request.ige_skid_height_m, 0.95);
+  c.ige_power_plus5 = search(request.ige_skid_height_m, 1.05);
+  c.limited_by = c.oge.limited_by;
+  return c;
+}
+
+PerformanceStudy RunPerformanceStudy(TrimPort& trim, EnginePort& engine,
+                                     const PerformanceStudyRequest& request,
+                                     const StudyProgress& progress) {
+  PerformanceStudy study;
+  study.request = request;
+  for (double h : request.altitudes_m) {
+    for (double m : request.gross_masses_kg) {
+      PerformanceCurve c;
+      c.request.gross_mass_kg = m;
+      c.request.altitude_m = h;
+      c.request.isa_dev_K = request.isa_dev_K;
+      c.request.speeds_kt = request.speeds_kt;
+      c.request.power_limits = true;
+      c.request.transmission_mcp_per_engine_W = request.transmission_mcp_per_engine_W;
+      study.curves.push_back(std::move(c));
+    }
+  }
+  for (double d : request.ceiling_isa_devs_K) {
+    for (double m : request.gross_masses_kg) {
+      HoverCeiling c;
+      c.request.gross_mass_kg = m;
+      c.request.isa_dev_K = d;
+      c.request.ige_skid_height_m = request.ige_skid_height_m;
+      study.ceilings.push_back(std::move(c));
+    }
+  }
+  // Tasks: each curve, then each ceiling. Every task writes only its own slot, so the result does
+  // not depend on the order in which the workers take them.
+  const int total = static_cast<int>(study.curves.size() + study.ceilings.size());
+  std::atomic<int> next{0};
+  std::atomic<int> done{0};
+  std::mutex progress_mutex;
+  auto task = [&](int i) {
+    if (i < static_cast<int>(study.curves.size())) {
+      auto& c = study.curves[static_cast<std::size_t>(i)];
+      c = EvaluatePerformanceCurve(trim, engine, request.engine_count, c.request);
+    } else {
+      auto& c = study.ceilings[static_cast<std::size_t>(i) - study.curves.size()];
+      c = EvaluateHoverCeiling(trim, engine, request, c.request);
+    }
+  };
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto worker = [&] {
+    for (int i = next++; i < total; i = next++) {
+      try {
+        task(i);
+      } catch (...) {
+        std::lock_guard lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+      }
+      const int d = ++done;
+      if (progress) {
+        std::lock_guard lock(progress_mutex);
+        progress(d, total);
+      }
+    }
+  };
+  const int workers = std::max(1, std::min(request.concurrency, total));
+  std::vector<std::thread> threads;
+  for (int w = 1; w < workers; ++w) threads.emplace_back(worker);
+  worker();
+  for (auto& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
+  return study;
 }
 
 }  // namespace hector::mission

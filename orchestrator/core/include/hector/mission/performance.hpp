@@ -23,6 +23,12 @@ struct PerformanceCurveRequest {
   std::vector<double> speeds_kt;   // the grid, increasing, > 0
   double search_tolerance_kt = 0.05;  // Vbe / Vbr bracket width at the end of the search
   int max_search_evaluations = 40;
+  /// Maximum level speed and rate of climb at maximum continuous power: evaluated when set (the
+  /// engine port must serve ratings). Transmission limit per engine; <= 0: the engine bounds.
+  bool power_limits = false;
+  double transmission_mcp_per_engine_W = 0.0;
+  double max_speed_search_limit_kt = 250.0;  // the level-speed search stops here
+  double climb_tolerance_m_per_s = 1e-3;
 };
 
 struct PerformancePoint {
@@ -43,6 +49,15 @@ struct SpeedOptimum {
   bool at_grid_edge = false;  // the best feasible grid point is at the end of the feasible grid
 };
 
+/// Power available of the aircraft (all engines) at one flight state and rating: the lower of the
+/// transmission limit and the engines' rating at that ambient state (methodology §7).
+struct PowerAvailable {
+  bool ok = false;
+  std::string message;       // why not ok
+  double total_W = 0.0;      // all engines
+  std::string limited_by;    // "transmission" | "engine:tot" | "engine:n1" | "engine:tet" | "engine:torque"
+};
+
 struct PerformanceCurve {
   PerformanceCurveRequest request;
   std::vector<PerformancePoint> points;
@@ -50,7 +65,88 @@ struct PerformanceCurve {
   std::optional<SpeedOptimum> vbr;
   std::optional<double> hover_fuel_flow_kg_per_h;  // OGE, all engines
   std::string hover_reason;                         // why no hover value
+  /// Maximum level speed at maximum continuous power, and what bound it: the power bound
+  /// ("transmission" | "engine:tot" | ...), or "vne", "trim" (the trim fails before the power
+  /// runs out: `max_speed_reason`) or "grid" (still below the power at the grid's last speed).
+  std::optional<double> max_speed_kt;
+  std::string max_speed_limited_by;
+  std::string max_speed_reason;
+  /// Maximum rate of climb at Vbe at maximum continuous power (a trimmed climb at that power).
+  std::optional<double> max_rate_of_climb_m_per_s;
+  std::string rate_of_climb_reason;
+  std::optional<PowerAvailable> mcp_at_vbe;  // the power available the climb used
 };
+
+/// Hover ceiling at one (gross mass, ISA deviation): the highest altitude at which the power
+/// required to hover (OGE; IGE at the skid height) equals the take-off power available.
+struct HoverCeilingRequest {
+  double gross_mass_kg = 0.0;
+  double isa_dev_K = 0.0;
+  double ige_skid_height_m = 1.0;  // the aircraft document's hover_ige_skid_height_m
+  double max_altitude_m = 8000.0;  // search bound
+  double tolerance_m = 1.0;
+  int max_evaluations = 40;
+};
+
+struct CeilingValue {
+  std::optional<double> altitude_m;  // nullopt: not hoverable at sea level, or failed (reason)
+  std::string limited_by;  // the power bound at the ceiling, or "search-bound" (above max_altitude_m)
+  std::string reason;
+  int evaluations = 0;
+};
+
+struct HoverCeiling {
+  HoverCeilingRequest request;
+  CeilingValue oge, ige;
+  /// The same ceilings with the hover power required scaled by 0.95 and 1.05 (sensitivity).
+  CeilingValue oge_power_minus5, oge_power_plus5, ige_power_minus5, ige_power_plus5;
+  std::string limited_by;  // of the OGE ceiling (the JSON's one `limited_by`)
+};
+
+/// The take-off (hover ceilings) or maximum-continuous power available of the aircraft at a flight
+/// state: engine_count x min(transmission limit per engine, the engine's rating at that ambient).
+PowerAvailable EvaluatePowerAvailable(EnginePort& engine, int engine_count, const std::string& rating,
+                                      double transmission_per_engine_W, double altitude_m,
+                                      double mach, double isa_dev_K);
+
+struct PerformanceStudyRequest;
+/// One hover ceiling (OGE, IGE and their +-5 % hover-power sensitivities).
+HoverCeiling EvaluateHoverCeiling(TrimPort& trim, EnginePort& engine,
+                                  const PerformanceStudyRequest& study,
+                                  const HoverCeilingRequest& request);
+
+/// A whole performance study: curves for every (mass, altitude) at one ISA deviation and hover
+/// ceilings for every (mass, ceiling ISA deviation).
+struct PerformanceStudyRequest {
+  std::vector<double> gross_masses_kg;
+  std::vector<double> altitudes_m = {0.0};
+  double isa_dev_K = 0.0;
+  std::vector<double> speeds_kt;
+  std::vector<double> ceiling_isa_devs_K = {0.0};
+  double ige_skid_height_m = 1.0;
+  int engine_count = 2;
+  /// Transmission limits per engine (all engines operating), from the aircraft document.
+  double transmission_takeoff_per_engine_W = 0.0;
+  double transmission_mcp_per_engine_W = 0.0;
+  /// Curves (and ceilings) evaluated at the same time; each is a chain of dependent requests, so
+  /// this is how many requests are in flight together (1 = one after the other).
+  int concurrency = 8;
+};
+
+struct PerformanceStudy {
+  PerformanceStudyRequest request;
+  std::vector<PerformanceCurve> curves;    // altitude-major, then mass, as requested
+  std::vector<HoverCeiling> ceilings;      // ISA-deviation-major, then mass
+};
+
+/// Progress of a study: tasks (curves + ceilings) done of the total.
+using StudyProgress = std::function<void(int done, int total)>;
+
+/// Runs the study through the ports (thread-safe ports required when concurrency > 1). Every
+/// point is a cold start, so the numbers do not depend on the concurrency or the batching.
+PerformanceStudy RunPerformanceStudy(TrimPort& trim, EnginePort& engine,
+                                     const PerformanceStudyRequest& request,
+                                     const StudyProgress& progress = {});
 
 /// Evaluates one point (a level-flight point, or hover when airspeed_kt = 0: out of ground
 /// effect) into a PerformancePoint.

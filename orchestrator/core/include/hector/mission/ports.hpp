@@ -87,6 +87,24 @@ struct EngineAnswer {
   std::vector<double> warm_start;
 };
 
+/// Power available of ONE engine at a rating ("take-off", "max-continuous": the engine document's
+/// ratings) at an ambient state: the largest output-shaft power with every limit of the rating
+/// (TOT of the rating, N1, TET, output-shaft torque) at or below its value.
+struct RatingQuery {
+  std::string rating;
+  double altitude_m = 0.0;  // geometric, above mean sea level
+  double mach = 0.0;        // flight Mach number
+  double isa_dev_K = 0.0;
+};
+
+struct RatingAnswer {
+  bool ok = false;  // false: the request failed or no limit was found (message says why)
+  std::string message;
+  double shaft_power_W = 0.0;  // one engine
+  std::string limiting;        // the engine limit reached: "tot" | "n1" | "tet" | "torque"
+  EngineAnswer point;          // the engine at that power
+};
+
 // -------------------------------------------------------------------------------- emissions
 /// One combustor point of ONE engine with one calibration.
 struct EmissionsQuery {
@@ -120,6 +138,10 @@ class EnginePort {
  public:
   virtual ~EnginePort() = default;
   virtual std::future<std::vector<EngineAnswer>> Submit(std::vector<EngineQuery> queries) = 0;
+  /// Power available at a rating, one answer per query in query order. The default throws
+  /// hector::ModelError ("this engine port does not serve ratings"): test fakes that need it
+  /// override it.
+  virtual std::future<std::vector<RatingAnswer>> SubmitRating(std::vector<RatingQuery> queries);
   virtual PortCounters counters() const = 0;
 };
 
