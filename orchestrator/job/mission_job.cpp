@@ -221,7 +221,12 @@ std::unique_ptr<ports::InProcessEnginePort> MakeInProcessEnginePort(
         rp.status(dds::ToWire(s));
         return s;
       },
-      std::move(ref));
+      std::move(ref),
+      [engine](const v1::EngineRatingRequest& rq, v1::EngineRatingReply& rp) {
+        auto s = engine::SolveRatingBatch(*engine, rq, rp);
+        rp.status(dds::ToWire(s));
+        return s;
+      });
 }
 
 InProcessPorts MakeInProcessPorts(const LoadedJob& job) {

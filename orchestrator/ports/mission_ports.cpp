@@ -67,8 +67,20 @@ std::future<std::vector<mission::TrimAnswer>> InProcessTrimPort::Submit(
   return Ready(FromTrimReply(reply, queries.size(), engine_count_));
 }
 
-InProcessEnginePort::InProcessEnginePort(EngineSolver solver, v1::ModelRef engine)
-    : solver_(std::move(solver)), engine_(std::move(engine)) {}
+InProcessEnginePort::InProcessEnginePort(EngineSolver solver, v1::ModelRef engine,
+                                         RatingSolver rating)
+    : solver_(std::move(solver)), rating_(std::move(rating)), engine_(std::move(engine)) {}
+
+std::future<std::vector<mission::RatingAnswer>> InProcessEnginePort::SubmitRating(
+    std::vector<mission::RatingQuery> queries) {
+  if (!rating_) return mission::EnginePort::SubmitRating(std::move(queries));
+  counters_.Begin(queries.size());
+  auto request = ToRatingRequest(queries, engine_);
+  v1::EngineRatingReply reply;
+  rating_(request, reply);
+  counters_.End();
+  return Ready(FromRatingReply(reply, queries.size()));
+}
 
 std::future<std::vector<mission::EngineAnswer>> InProcessEnginePort::Submit(
     std::vector<mission::EngineQuery> queries) {
@@ -158,7 +170,27 @@ DdsEnginePort::DdsEnginePort(dds::Participant& participant, v1::ModelRef engine,
                              const DdsPortOptions& options)
     : client_(participant, MakeClientOptions("engine", dds::topics::kEngineRequest,
                                              dds::topics::kEngineReply, options)),
+      rating_client_(participant, MakeClientOptions("engine", dds::topics::kEngineRatingRequest,
+                                                    dds::topics::kEngineRatingReply, options)),
       engine_(std::move(engine)) {}
+
+std::future<std::vector<mission::RatingAnswer>> DdsEnginePort::SubmitRating(
+    std::vector<mission::RatingQuery> queries) {
+  counters_.Begin(queries.size());
+  auto future = rating_client_.Submit(ToRatingRequest(queries, engine_));
+  const std::size_t n = queries.size();
+  return std::async(std::launch::deferred,
+                    [future = std::move(future), n, counters = counters_ptr_]() mutable {
+                      auto result = future.get();
+                      counters->End();
+                      if (result.reply) counters->Served(result.server_instance, n);
+                      if (!result.reply) {
+                        return FailedAnswers<mission::RatingAnswer>(
+                            n, "engine rating request: " + Describe(result.status));
+                      }
+                      return FromRatingReply(*result.reply, n);
+                    });
+}
 
 std::future<std::vector<mission::EngineAnswer>> DdsEnginePort::Submit(
     std::vector<mission::EngineQuery> queries) {

@@ -24,6 +24,7 @@ namespace hector::ports {
 
 using TrimSolver = std::function<Status(const v1::TrimRequest&, v1::TrimReply&)>;
 using EngineSolver = std::function<Status(const v1::EngineRequest&, v1::EngineReply&)>;
+using RatingSolver = std::function<Status(const v1::EngineRatingRequest&, v1::EngineRatingReply&)>;
 using EmissionsSolver = std::function<Status(const v1::EmissionsRequest&, v1::EmissionsReply&)>;
 
 /// Counts requests, points and the largest number in flight at once (thread-safe).
@@ -60,13 +61,17 @@ class InProcessTrimPort final : public mission::TrimPort {
 
 class InProcessEnginePort final : public mission::EnginePort {
  public:
-  InProcessEnginePort(EngineSolver solver, v1::ModelRef engine);
+  /// `rating` may be empty: SubmitRating then throws (the base class's answer).
+  InProcessEnginePort(EngineSolver solver, v1::ModelRef engine, RatingSolver rating = {});
   std::future<std::vector<mission::EngineAnswer>> Submit(
       std::vector<mission::EngineQuery> queries) override;
+  std::future<std::vector<mission::RatingAnswer>> SubmitRating(
+      std::vector<mission::RatingQuery> queries) override;
   mission::PortCounters counters() const override { return counters_.Get(); }
 
  private:
   EngineSolver solver_;
+  RatingSolver rating_;
   v1::ModelRef engine_;
   CounterSet counters_;
 };
@@ -101,6 +106,9 @@ using TrimClient = dds::RequestClient<v1::TrimRequest, v1::TrimRequestPubSubType
                                       v1::TrimReplyPubSubType>;
 using EngineClient = dds::RequestClient<v1::EngineRequest, v1::EngineRequestPubSubType,
                                         v1::EngineReply, v1::EngineReplyPubSubType>;
+using RatingClient =
+    dds::RequestClient<v1::EngineRatingRequest, v1::EngineRatingRequestPubSubType,
+                       v1::EngineRatingReply, v1::EngineRatingReplyPubSubType>;
 using EmissionsClient = dds::RequestClient<v1::EmissionsRequest, v1::EmissionsRequestPubSubType,
                                            v1::EmissionsReply, v1::EmissionsReplyPubSubType>;
 
@@ -127,12 +135,17 @@ class DdsEnginePort final : public mission::EnginePort {
   DdsEnginePort(dds::Participant& participant, v1::ModelRef engine, const DdsPortOptions& options);
   std::future<std::vector<mission::EngineAnswer>> Submit(
       std::vector<mission::EngineQuery> queries) override;
+  /// Through hector/v1/engine/rating/* (its own client: wait for its replicas too).
+  std::future<std::vector<mission::RatingAnswer>> SubmitRating(
+      std::vector<mission::RatingQuery> queries) override;
   mission::PortCounters counters() const override { return counters_.Get(); }
   EngineClient& client() { return client_; }
+  RatingClient& rating_client() { return rating_client_; }
   std::vector<mission::ServiceRecord> records() const { return counters_.Records("engine"); }
 
  private:
   EngineClient client_;
+  RatingClient rating_client_;
   v1::ModelRef engine_;
   std::shared_ptr<CounterSet> counters_ptr_ = std::make_shared<CounterSet>();
   CounterSet& counters_ = *counters_ptr_;

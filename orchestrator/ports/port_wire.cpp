@@ -21,6 +21,28 @@ std::vector<Answer> CheckCount(std::size_t got, std::size_t expected, bool* ok) 
                                              std::to_string(expected));
 }
 
+mission::EngineAnswer FromEnginePoint(const v1::EnginePointResult& p) {
+  mission::EngineAnswer a;
+  a.ok = p.status().code() == v1::kOk || p.status().code() == v1::kNoConvergence ||
+         p.status().code() == v1::kInfeasible;
+  a.message = p.status().message();
+  a.converged = p.converged();
+  a.iterations = static_cast<int>(p.iterations());
+  a.flags = p.flags();
+  a.fuel_flow_kg_per_s = p.fuel_flow_kg_per_s();
+  a.sfc_kg_per_J = p.sfc_kg_per_J();
+  a.p3_Pa = p.p3_Pa();
+  a.t3_K = p.t3_K();
+  a.w3_kg_per_s = p.w3_kg_per_s();
+  a.t4_K = p.t4_K();
+  a.tot_K = p.tot_K();
+  a.opr = p.opr();
+  a.n1_pct = p.n1_pct();
+  a.inlet_flow_kg_per_s = p.inlet_flow_kg_per_s();
+  a.warm_start.assign(p.warm_start().begin(), p.warm_start().end());
+  return a;
+}
+
 }  // namespace
 
 v1::TrimRequest ToTrimRequest(const std::vector<mission::TrimQuery>& queries,
@@ -100,25 +122,40 @@ std::vector<mission::EngineAnswer> FromEngineReply(const v1::EngineReply& reply,
   if (!ok) return bad;
   std::vector<mission::EngineAnswer> out;
   out.reserve(expected);
+  for (const auto& p : reply.points()) out.push_back(FromEnginePoint(p));
+  return out;
+}
+
+v1::EngineRatingRequest ToRatingRequest(const std::vector<mission::RatingQuery>& queries,
+                                        const v1::ModelRef& engine) {
+  v1::EngineRatingRequest r;
+  r.engine(engine);
+  for (const auto& q : queries) {
+    v1::EngineRatingPoint p;
+    p.rating(q.rating);
+    p.altitude_m(q.altitude_m);
+    p.mach(q.mach);
+    p.isa_dev_K(q.isa_dev_K);
+    r.points().push_back(std::move(p));
+  }
+  return r;
+}
+
+std::vector<mission::RatingAnswer> FromRatingReply(const v1::EngineRatingReply& reply,
+                                                   std::size_t expected) {
+  bool ok = false;
+  auto bad = CheckCount<mission::RatingAnswer>(reply.points().size(), expected, &ok);
+  if (!ok) return bad;
+  std::vector<mission::RatingAnswer> out;
+  out.reserve(expected);
   for (const auto& p : reply.points()) {
-    mission::EngineAnswer a;
-    a.ok = p.status().code() == v1::kOk || p.status().code() == v1::kNoConvergence ||
-           p.status().code() == v1::kInfeasible;
+    mission::RatingAnswer a;
+    // Only a converged search is a power available (no limit found is not a number to use).
+    a.ok = p.status().code() == v1::kOk;
     a.message = p.status().message();
-    a.converged = p.converged();
-    a.iterations = static_cast<int>(p.iterations());
-    a.flags = p.flags();
-    a.fuel_flow_kg_per_s = p.fuel_flow_kg_per_s();
-    a.sfc_kg_per_J = p.sfc_kg_per_J();
-    a.p3_Pa = p.p3_Pa();
-    a.t3_K = p.t3_K();
-    a.w3_kg_per_s = p.w3_kg_per_s();
-    a.t4_K = p.t4_K();
-    a.tot_K = p.tot_K();
-    a.opr = p.opr();
-    a.n1_pct = p.n1_pct();
-    a.inlet_flow_kg_per_s = p.inlet_flow_kg_per_s();
-    a.warm_start.assign(p.warm_start().begin(), p.warm_start().end());
+    a.shaft_power_W = p.shaft_power_W();
+    a.limiting = p.limiting();
+    a.point = FromEnginePoint(p.point());
     out.push_back(std::move(a));
   }
   return out;

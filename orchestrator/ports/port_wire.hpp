@@ -23,6 +23,11 @@ v1::EngineRequest ToEngineRequest(const std::vector<mission::EngineQuery>& queri
 std::vector<mission::EngineAnswer> FromEngineReply(const v1::EngineReply& reply,
                                                    std::size_t expected);
 
+v1::EngineRatingRequest ToRatingRequest(const std::vector<mission::RatingQuery>& queries,
+                                        const v1::ModelRef& engine);
+std::vector<mission::RatingAnswer> FromRatingReply(const v1::EngineRatingReply& reply,
+                                                   std::size_t expected);
+
 /// All queries of one request share one calibration (one combustor model reference).
 v1::EmissionsRequest ToEmissionsRequest(const std::vector<mission::EmissionsQuery>& queries,
                                         const v1::ModelRef& combustor);

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <sstream>
 
@@ -238,6 +239,51 @@ TEST(EngineCycle, PowerAvailableStopsAtALimit) {
   // The design TOT is above the red line, so less than the design power is available at SLS.
   EXPECT_LT(pa.shaft_power_W, m.references.shaft_power_W);
   EXPECT_NEAR(pa.point.state.shaft_power_W, pa.shaft_power_W, 1e-6 * pa.shaft_power_W);
+}
+
+// Ratings (issue 14: power available for the charts): maximum continuous below take-off (its TOT
+// is 31 K lower), each at the limit it names; the torque limit binds exactly at torque x omega
+// when the temperature limits are lifted; power available lapses with altitude and temperature.
+TEST(EngineRatings, MaxContinuousIsBelowTakeOffAndEachStopsAtItsLimit) {
+  const auto& m = C20b();
+  std::string why;
+  const auto to = LimitsForRating(m, "take-off", &why);
+  const auto mcp = LimitsForRating(m, "max-continuous", &why);
+  ASSERT_TRUE(to && mcp) << why;
+  EXPECT_FALSE(m.tot_limit_relative);  // design TOT within 100 K of the red line: real limits
+  EXPECT_DOUBLE_EQ(to->tot_K, 1083.15);
+  EXPECT_DOUBLE_EQ(mcp->tot_K, 1052.15);
+  const auto pto = SolvePowerAvailable(m, {0, 0, 0}, *to);
+  const auto pmcp = SolvePowerAvailable(m, {0, 0, 0}, *mcp);
+  ASSERT_TRUE(pto.converged() && pmcp.converged()) << pto.summary.message << pmcp.summary.message;
+  EXPECT_LT(pmcp.shaft_power_W, pto.shaft_power_W);
+  for (const auto* p : {&pto, &pmcp}) {
+    const auto& lim = p == &pto ? *to : *mcp;
+    if (p->limiting == "tot") {
+      EXPECT_NEAR(p->point.state.tt45_K, lim.tot_K, 1e-3);
+    }
+    EXPECT_LE(p->point.state.tt45_K, lim.tot_K + 1e-3);
+  }
+  // Lapse: less power at 2000 m and at ISA+20.
+  const auto high = SolvePowerAvailable(m, {2000, 0, 0}, *to);
+  const auto hot = SolvePowerAvailable(m, {0, 0, 20}, *to);
+  ASSERT_TRUE(high.converged() && hot.converged());
+  EXPECT_LT(high.shaft_power_W, pto.shaft_power_W);
+  EXPECT_LT(hot.shaft_power_W, pto.shaft_power_W);
+  EXPECT_FALSE(LimitsForRating(m, "emergency", &why));
+  EXPECT_NE(why.find("take-off, max-continuous"), std::string::npos) << why;
+}
+
+TEST(EngineRatings, TorqueLimitBindsAtTorqueTimesShaftSpeed) {
+  const auto& m = C20b();
+  auto lim = DefaultRatingLimits(m);
+  lim.tot_K = lim.t4_K = lim.n1_pct = std::numeric_limits<double>::infinity();
+  lim.torque_N_m = 400.0;  // 252 kW at 6,016 rpm: inside the map
+  const auto p = SolvePowerAvailable(m, {0, 0, 0}, lim);
+  ASSERT_TRUE(p.converged()) << p.summary.message;
+  EXPECT_EQ(p.limiting, "torque");
+  const double omega = 2.0 * 3.14159265358979323846 * m.definition.output_shaft_rpm / 60.0;
+  EXPECT_NEAR(p.shaft_power_W, 400.0 * omega, 1e-4 * 400.0 * omega);
 }
 
 TEST(HandlingBleed, ScheduleIsOpenBelowAndClosedAboveItsCorrectedSpeeds) {

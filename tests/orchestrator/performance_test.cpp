@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <future>
 
 #include "hector/common/units.hpp"
@@ -23,7 +24,13 @@ struct Curve {
   double w0 = 0.0;    // kg/s per engine
   double k = 8.0e-8;  // kg/J
   double available_W = 1e12;
+  // Power available (power limits): engine rating per engine E0 (1 - h / 10 km) (no ram); the
+  // climb costs m g Vc exactly; hover power Ph0 (1 + h / 5 km) OGE, x 0.9 in ground effect.
+  double engine_rating_W = 1.1e6;
+  double hover_W = 2.5e5;
   double P(double v) const { return a / std::max(v, 1.0) + b + c * v * v * v; }
+  double EngineRating(double h) const { return engine_rating_W * (1.0 - h / 1.0e4); }
+  double Hover(double h, bool ige) const { return hover_W * (1.0 + h / 5.0e3) * (ige ? 0.9 : 1.0); }
 };
 
 class FakeTrim final : public TrimPort {
@@ -34,7 +41,9 @@ class FakeTrim final : public TrimPort {
     for (const auto& x : q) {
       TrimAnswer t;
       t.ok = t.converged = true;
-      t.total_power_W = c_.P(x.airspeed_m_per_s);
+      t.total_power_W = x.airspeed_m_per_s == 0.0
+                            ? c_.Hover(x.altitude_m, x.height_agl_m >= 0.0)
+                            : c_.P(x.airspeed_m_per_s) + x.gross_mass_kg * 9.80665 * x.climb_rate_m_per_s;
       t.engine_power_W = {t.total_power_W / 2, t.total_power_W / 2};
       t.power_available_W = c_.available_W;
       t.power_margin_W = c_.available_W - t.total_power_W;
@@ -64,6 +73,19 @@ class FakeEngine final : public EnginePort {
       out.push_back(e);
     }
     std::promise<std::vector<EngineAnswer>> p;
+    p.set_value(out);
+    return p.get_future();
+  }
+  std::future<std::vector<RatingAnswer>> SubmitRating(std::vector<RatingQuery> q) override {
+    std::vector<RatingAnswer> out;
+    for (const auto& x : q) {
+      RatingAnswer a;
+      a.ok = true;
+      a.shaft_power_W = c_.EngineRating(x.altitude_m) * (x.rating == "take-off" ? 1.0 : 0.9);
+      a.limiting = "tot";
+      out.push_back(a);
+    }
+    std::promise<std::vector<RatingAnswer>> p;
     p.set_value(out);
     return p.get_future();
   }
@@ -100,7 +122,7 @@ TEST(PerformanceCurve, VbeAndVbrMatchTheirClosedForms) {
   // Reported values are the model's at the speeds found.
   EXPECT_NEAR(r.vbe->value, 3600 * c.k * c.P(r.vbe->airspeed_kt * kKt), 1e-9);
   ASSERT_TRUE(r.hover_fuel_flow_kg_per_h);
-  EXPECT_NEAR(*r.hover_fuel_flow_kg_per_h, 3600 * c.k * c.P(0.0), 1e-6);
+  EXPECT_NEAR(*r.hover_fuel_flow_kg_per_h, 3600 * c.k * c.Hover(0.0, false), 1e-6);
 }
 
 TEST(PerformanceCurve, VbrSatisfiesTheTangentConditionWithAFuelOffset) {
@@ -134,6 +156,74 @@ TEST(PerformanceCurve, InfeasiblePointsAreKeptWithTheirReasonAndNeverChosen) {
   EXPECT_GT(infeasible, 0);
   ASSERT_TRUE(r.vbr);
   EXPECT_LE(c.P(r.vbr->airspeed_kt * kKt), c.available_W);
+}
+
+// Root of f on [lo, hi] by bisection (the test's own closed-form stand-in).
+double Root(const std::function<double(double)>& f, double lo, double hi) {
+  for (int i = 0; i < 200; ++i) {
+    const double m = 0.5 * (lo + hi);
+    (f(lo) > 0) == (f(m) > 0) ? lo = m : hi = m;
+  }
+  return 0.5 * (lo + hi);
+}
+
+TEST(PerformanceCurve, MaxLevelSpeedAndClimbAtMaxContinuousPower) {
+  Curve c;
+  FakeTrim t(c);
+  FakeEngine e(c);
+  auto r = Grid(20, 10, 70);  // the maximum speeds (~80 kt) lie above the grid: the search steps on
+  r.power_limits = true;
+  for (double transmission_W : {1.0e12, 0.95e6}) {  // engine-bound, then transmission-bound
+    r.transmission_mcp_per_engine_W = transmission_W;
+    const auto curve = EvaluatePerformanceCurve(t, e, 2, r);
+    const double available = 2 * std::min(transmission_W, 0.9 * c.engine_rating_W);
+    const double v_max =
+        Root([&](double v) { return c.P(v) - available; }, 32.0, 200.0) / kKt;  // above Vbe
+    ASSERT_TRUE(curve.max_speed_kt) << curve.max_speed_reason;
+    EXPECT_NEAR(*curve.max_speed_kt, v_max, r.search_tolerance_kt) << transmission_W;
+    EXPECT_EQ(curve.max_speed_limited_by, transmission_W < 1e12 ? "transmission" : "engine:tot");
+    ASSERT_TRUE(curve.vbe && curve.max_rate_of_climb_m_per_s) << curve.rate_of_climb_reason;
+    const double roc = (available - c.P(curve.vbe->airspeed_kt * kKt)) / (r.gross_mass_kg * 9.80665);
+    EXPECT_NEAR(*curve.max_rate_of_climb_m_per_s, roc, 1e-3) << transmission_W;
+  }
+}
+
+TEST(HoverCeiling, OgeAndIgeAtTheCrossingOfRequiredAndAvailable) {
+  Curve c;
+  c.engine_rating_W = 3.0e5;  // below the 2e5 W transmission limit above 3333 m
+  FakeTrim t(c);
+  FakeEngine e(c);
+  PerformanceStudyRequest s;
+  s.engine_count = 2;
+  s.transmission_takeoff_per_engine_W = 2.0e5;  // binds low down; the engine binds higher up
+  HoverCeilingRequest r;
+  r.gross_mass_kg = 2300;
+  r.tolerance_m = 0.01;
+  r.max_evaluations = 100;
+  const auto h = EvaluateHoverCeiling(t, e, s, r);
+  auto available = [&](double alt) { return 2 * std::min(2.0e5, c.EngineRating(alt)); };
+  auto ceiling = [&](double scale, bool ige) {
+    return Root([&](double alt) { return available(alt) - scale * c.Hover(alt, ige); }, 0, 8000);
+  };
+  ASSERT_TRUE(h.oge.altitude_m && h.ige.altitude_m) << h.oge.reason << h.ige.reason;
+  EXPECT_NEAR(*h.oge.altitude_m, ceiling(1.0, false), 0.05);
+  EXPECT_NEAR(*h.ige.altitude_m, ceiling(1.0, true), 0.05);
+  EXPECT_GT(*h.ige.altitude_m, *h.oge.altitude_m);
+  ASSERT_TRUE(h.oge_power_minus5.altitude_m && h.oge_power_plus5.altitude_m);
+  EXPECT_NEAR(*h.oge_power_minus5.altitude_m, ceiling(0.95, false), 0.05);
+  EXPECT_NEAR(*h.oge_power_plus5.altitude_m, ceiling(1.05, false), 0.05);
+  // Which bound: the OGE crossing is where the engine has lapsed below the transmission limit.
+  const double crossover = 1.0e4 * (1.0 - 2.0e5 / c.engine_rating_W);
+  EXPECT_EQ(h.limited_by, *h.oge.altitude_m > crossover ? "engine:tot" : "transmission");
+  EXPECT_EQ(h.ige.limited_by, *h.ige.altitude_m > crossover ? "engine:tot" : "transmission");
+  EXPECT_NE(h.limited_by, h.ige.limited_by);  // 3000 m transmission-bound, 3571 m engine-bound
+  // Too heavy to hover at sea level: no ceiling, with the reason.
+  Curve heavy = c;
+  heavy.hover_W = 5.0e5;
+  FakeTrim th(heavy);
+  const auto none = EvaluateHoverCeiling(th, e, s, r);
+  EXPECT_FALSE(none.oge.altitude_m);
+  EXPECT_NE(none.oge.reason.find("above the power available"), std::string::npos) << none.oge.reason;
 }
 
 TEST(GoldenMaximum, FindsAParabolaVertexAndCountsEvaluations) {

@@ -45,6 +45,8 @@ const std::map<std::string, Keys> kTopLevelKeys = {
     {"hector::v1::TrimReply", {"header", "status", "points"}},
     {"hector::v1::EngineRequest", {"header", "engine", "options", "points"}},
     {"hector::v1::EngineReply", {"header", "status", "points"}},
+    {"hector::v1::EngineRatingRequest", {"header", "engine", "options", "points"}},
+    {"hector::v1::EngineRatingReply", {"header", "status", "points"}},
     {"hector::v1::EmissionsRequest", {"header", "combustor", "calibration", "options", "points"}},
     {"hector::v1::EmissionsReply", {"header", "status", "points"}},
     {"hector::v1::EquilibriumRequest", {"header", "thermo", "options", "points"}},
@@ -168,6 +170,33 @@ const std::map<std::string, std::function<void(void*)>> kFill = {
        r.t4_K(1300.0);
        r.components({c, c, c});
        r.summary(Summary());
+       s.points({r});
+     }},
+    {"hector::v1::EngineRatingRequest",
+     [](void* p) {
+       auto& s = *static_cast<v1::EngineRatingRequest*>(p);
+       s.header(Header());
+       s.engine(Model("engine"));
+       s.options(Options());
+       v1::EngineRatingPoint pt;
+       pt.rating("max-continuous");
+       pt.altitude_m(1500.0);
+       pt.mach(0.15);
+       s.points({pt});
+     }},
+    {"hector::v1::EngineRatingReply",
+     [](void* p) {
+       auto& s = *static_cast<v1::EngineRatingReply*>(p);
+       s.header(Reply());
+       s.status(St(v1::kOk, ""));
+       v1::EngineRatingResult r;
+       r.status(St(v1::kOk, ""));
+       r.shaft_power_W(257e3);
+       r.limiting("tot");
+       v1::EnginePointResult e;
+       e.tot_K(1052.15);
+       e.summary(Summary());
+       r.point(e);
        s.points({r});
      }},
     {"hector::v1::EmissionsRequest",

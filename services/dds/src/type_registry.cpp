@@ -45,6 +45,10 @@ Json J(const v1::EngineRequest& s);
 Json J(const v1::ComponentPoint& s);
 Json J(const v1::EnginePointResult& s);
 Json J(const v1::EngineReply& s);
+Json J(const v1::EngineRatingPoint& s);
+Json J(const v1::EngineRatingRequest& s);
+Json J(const v1::EngineRatingResult& s);
+Json J(const v1::EngineRatingReply& s);
 Json J(const v1::EmissionsPointRequest& s);
 Json J(const v1::EmissionsRequest& s);
 Json J(const v1::ZoneResult& s);
@@ -499,6 +503,41 @@ Json J(const v1::ModelRequest& s) {
   return j;
 }
 
+Json J(const v1::EngineRatingPoint& s) {
+  Json j = Json::object();
+  F(rating);
+  F(altitude_m);
+  F(mach);
+  F(isa_dev_K);
+  return j;
+}
+
+Json J(const v1::EngineRatingRequest& s) {
+  Json j = Json::object();
+  F(header);
+  F(engine);
+  F(options);
+  F(points);
+  return j;
+}
+
+Json J(const v1::EngineRatingResult& s) {
+  Json j = Json::object();
+  F(status);
+  F(shaft_power_W);
+  F(limiting);
+  F(point);
+  return j;
+}
+
+Json J(const v1::EngineRatingReply& s) {
+  Json j = Json::object();
+  F(header);
+  F(status);
+  F(points);
+  return j;
+}
+
 Json J(const v1::ModelReply& s) {
   Json j = Json::object();
   F(header);
@@ -524,6 +563,8 @@ std::vector<TopicType> MakeRegistry() {
       Entry<v1::TrimReply, v1::TrimReplyPubSubType>(),
       Entry<v1::EngineRequest, v1::EngineRequestPubSubType>(),
       Entry<v1::EngineReply, v1::EngineReplyPubSubType>(),
+      Entry<v1::EngineRatingRequest, v1::EngineRatingRequestPubSubType>(),
+      Entry<v1::EngineRatingReply, v1::EngineRatingReplyPubSubType>(),
       Entry<v1::EmissionsRequest, v1::EmissionsRequestPubSubType>(),
       Entry<v1::EmissionsReply, v1::EmissionsReplyPubSubType>(),
       Entry<v1::EquilibriumRequest, v1::EquilibriumRequestPubSubType>(),

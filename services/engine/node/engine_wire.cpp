@@ -23,7 +23,96 @@ v1::ComponentPoint ToWire(const ComponentOperatingPoint& c) {
   return w;
 }
 
+/// Every field of a point result from an engine result.
+void FillPoint(const EngineModel& engine, const EngineResult& r, double wall_s,
+               v1::EnginePointResult& out) {
+  const auto& s = r.state;
+  out.shaft_power_W(s.shaft_power_W);
+  out.fuel_flow_kg_per_s(s.fuel_flow_kg_per_s);
+  out.inlet_flow_kg_per_s(s.w2_kg_per_s);
+  out.sfc_kg_per_J(r.sfc_kg_per_J);
+  out.p3_Pa(s.pt3_Pa);
+  out.t3_K(s.tt3_K);
+  out.w3_kg_per_s(s.w_liner_kg_per_s);
+  out.t4_K(s.tt4_K);
+  out.tot_K(s.tt45_K);
+  out.opr(s.opr);
+  out.n1_rpm(s.n1_rpm);
+  out.n1_pct(100.0 * s.n1_rpm / engine.definition.n1_design_rpm);
+  out.components().clear();
+  for (const auto& c : s.components) out.components().push_back(ToWire(c));
+  out.converged(r.converged());
+  out.iterations(static_cast<std::uint32_t>(r.summary.iterations));
+  out.flags(r.flags);
+  out.summary(dds::SummaryToWire(dds::TerminationToWire(r.summary.status), r.summary.iterations,
+                                  r.summary.final_residual, wall_s,
+                                  r.reasons.empty() ? r.summary.message
+                                                    : r.summary.message + "; flags: " + r.reasons));
+  out.warm_start().assign(r.unknowns.begin(), r.unknowns.end());
+}
+
+/// The ambient checks both batches apply ("" when valid).
+std::string AmbientProblem(double altitude_m, double mach, double isa_dev_K) {
+  if (!std::isfinite(altitude_m) || altitude_m < -500.0 || altitude_m > 11000.0) {
+    return "altitude_m must be in [-500, 11000] m";
+  }
+  if (!std::isfinite(mach) || mach < 0.0 || mach > 0.6) return "mach must be in [0, 0.6]";
+  if (!std::isfinite(isa_dev_K) || std::abs(isa_dev_K) > 60.0) return "isa_dev_K must be in [-60, 60] K";
+  return "";
+}
+
 }  // namespace
+
+Status SolveRatingBatch(const EngineModel& engine, const v1::EngineRatingRequest& request,
+                        v1::EngineRatingReply& reply) {
+  Options options;
+  dds::ApplySolverCaps(request.options(), &options);
+  std::string why;
+  reply.points().resize(request.points().size());
+  if (!options.IsValid(&why)) {
+    Status bad{StatusCode::kBadRequest, "solver options: " + why};
+    for (auto& p : reply.points()) p.status(dds::ToWire(bad));
+    return bad;
+  }
+  BatchStatus batch("not solved");
+  for (std::size_t i = 0; i < request.points().size(); ++i) {
+    const auto& in = request.points()[i];
+    auto& out = reply.points()[i];
+    const std::string where = "point " + std::to_string(i) + ": ";
+    Status status;
+    const auto limits = LimitsForRating(engine, in.rating(), &why);
+    if (const auto problem = AmbientProblem(in.altitude_m(), in.mach(), in.isa_dev_K());
+        !problem.empty()) {
+      status = {StatusCode::kBadRequest, where + problem};
+    } else if (!limits) {
+      status = {StatusCode::kBadRequest, where + "rating: " + why};
+    }
+    if (status.ok()) {
+      const auto t0 = std::chrono::steady_clock::now();
+      PowerAvailable pa;
+      try {
+        pa = SolvePowerAvailable(engine, {in.altitude_m(), in.mach(), in.isa_dev_K()}, *limits,
+                                 options);
+      } catch (const ModelError& err) {
+        pa.summary.status = Summary::Status::kFailure;
+        pa.summary.message = err.what();
+      }
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      out.shaft_power_W(pa.shaft_power_W);
+      out.limiting(pa.limiting);
+      FillPoint(engine, pa.point, wall, out.point());
+      if (!pa.converged()) {
+        status = {pa.summary.status == Summary::Status::kNoConvergence ? StatusCode::kNoConvergence
+                                                                       : StatusCode::kFailed,
+                  where + in.rating() + " power available: " + pa.summary.message};
+      }
+    }
+    out.status(dds::ToWire(status));
+    batch.Add(status);
+  }
+  return batch.Result(request.points().size());
+}
 
 Status SolveEngineBatch(const EngineModel& engine, const v1::EngineRequest& request,
                         v1::EngineReply& reply) {
@@ -46,13 +135,9 @@ Status SolveEngineBatch(const EngineModel& engine, const v1::EngineRequest& requ
     const std::string where = "point " + std::to_string(i) + ": ";
     if (!std::isfinite(in.shaft_power_W()) || !(in.shaft_power_W() > 0.0)) {
       status = {StatusCode::kBadRequest, where + "shaft_power_W must be finite and > 0"};
-    } else if (!std::isfinite(in.altitude_m()) || in.altitude_m() < -500.0 ||
-               in.altitude_m() > 11000.0) {
-      status = {StatusCode::kBadRequest, where + "altitude_m must be in [-500, 11000] m"};
-    } else if (!std::isfinite(in.mach()) || in.mach() < 0.0 || in.mach() > 0.6) {
-      status = {StatusCode::kBadRequest, where + "mach must be in [0, 0.6]"};
-    } else if (!std::isfinite(in.isa_dev_K()) || std::abs(in.isa_dev_K()) > 60.0) {
-      status = {StatusCode::kBadRequest, where + "isa_dev_K must be in [-60, 60] K"};
+    } else if (const auto problem = AmbientProblem(in.altitude_m(), in.mach(), in.isa_dev_K());
+               !problem.empty()) {
+      status = {StatusCode::kBadRequest, where + problem};
     } else if (!in.warm_start().empty() && in.warm_start().size() != n_unknowns) {
       status = {StatusCode::kBadRequest,
                 where + "warm_start has " + std::to_string(in.warm_start().size()) +
@@ -75,30 +160,7 @@ Status SolveEngineBatch(const EngineModel& engine, const v1::EngineRequest& requ
       }
       const double wall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const auto& s = r.state;
-      out.shaft_power_W(s.shaft_power_W);
-      out.fuel_flow_kg_per_s(s.fuel_flow_kg_per_s);
-      out.inlet_flow_kg_per_s(s.w2_kg_per_s);
-      out.sfc_kg_per_J(r.sfc_kg_per_J);
-      out.p3_Pa(s.pt3_Pa);
-      out.t3_K(s.tt3_K);
-      out.w3_kg_per_s(s.w_liner_kg_per_s);
-      out.t4_K(s.tt4_K);
-      out.tot_K(s.tt45_K);
-      out.opr(s.opr);
-      out.n1_rpm(s.n1_rpm);
-      out.n1_pct(100.0 * s.n1_rpm / engine.definition.n1_design_rpm);
-      out.components().clear();
-      for (const auto& c : s.components) out.components().push_back(ToWire(c));
-      out.converged(r.converged());
-      out.iterations(static_cast<std::uint32_t>(r.summary.iterations));
-      out.flags(r.flags);
-      out.summary(dds::SummaryToWire(dds::TerminationToWire(r.summary.status),
-                                      r.summary.iterations, r.summary.final_residual, wall,
-                                      r.reasons.empty() ? r.summary.message
-                                                        : r.summary.message + "; flags: " +
-                                                              r.reasons));
-      out.warm_start().assign(r.unknowns.begin(), r.unknowns.end());
+      FillPoint(engine, r, wall, out);
       if (!r.converged()) {
         status = {r.summary.status == Summary::Status::kNoConvergence ? StatusCode::kNoConvergence
                                                                       : StatusCode::kFailed,

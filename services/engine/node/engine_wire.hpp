@@ -15,4 +15,9 @@ namespace hector::engine {
 Status SolveEngineBatch(const EngineModel& engine, const v1::EngineRequest& request,
                         v1::EngineReply& reply);
 
+/// Power available at a rating for every point of `request` (the rating names one of the engine
+/// document's ratings), the same way: per-point status, never thrown.
+Status SolveRatingBatch(const EngineModel& engine, const v1::EngineRatingRequest& request,
+                        v1::EngineRatingReply& reply);
+
 }  // namespace hector::engine

@@ -1,4 +1,5 @@
-// hector-engine: serves hector/v1/engine/request with the turboshaft engine core. The engine
+// hector-engine: serves hector/v1/engine/request (operating points) and
+// hector/v1/engine/rating/request (power available at a rating) with the turboshaft engine core. The engine
 // travels as data: the request names it by {kind, name, sha256} of its resolved text (document +
 // calibration + maps in one text); a missing text is fetched by hash from the document holder and
 // cached (LRU, ModelCache), then parsed and designed once per hash.
@@ -46,6 +47,9 @@ class EngineCache {
 int Main(int argc, char** argv) {
   using Server = dds::RequestServer<v1::EngineRequest, v1::EngineRequestPubSubType, v1::EngineReply,
                                     v1::EngineReplyPubSubType>;
+  using RatingServer =
+      dds::RequestServer<v1::EngineRatingRequest, v1::EngineRatingRequestPubSubType,
+                         v1::EngineRatingReply, v1::EngineRatingReplyPubSubType>;
   dds::ServiceSpec spec;
   spec.role = "engine";
   spec.description = "hector engine service (turboshaft gas path with component maps)";
@@ -68,6 +72,23 @@ int Main(int argc, char** argv) {
             return *s;
           }
           return engine::SolveEngineBatch(*std::get<EnginePtr>(got), request, reply);
+        }));
+    servers.push_back(std::make_unique<RatingServer>(
+        participant, queue, dds::topics::kEngineRatingRequest, dds::topics::kEngineRatingReply,
+        instance,
+        [cache](const v1::EngineRatingRequest& request, v1::EngineRatingReply& reply) -> Status {
+          if (request.points().empty()) return {StatusCode::kOk, "ready"};
+          auto got = request.engine().sha256().empty()
+                         ? std::variant<EnginePtr, Status>(Status{
+                               StatusCode::kBadRequest,
+                               "the request names no engine (ModelRef.sha256 is empty)"})
+                         : cache->Get(request.engine());
+          if (auto* s = std::get_if<Status>(&got)) {
+            reply.points().resize(request.points().size());
+            for (auto& p : reply.points()) p.status(dds::ToWire(*s));
+            return *s;
+          }
+          return engine::SolveRatingBatch(*std::get<EnginePtr>(got), request, reply);
         }));
     return servers;
   };

@@ -224,6 +224,21 @@ Converted Convert(const doc::Engine& e, const gp::TextFormat::ParseInfoTree& tre
                 l.n1_max_pct(),
                 l.torque_max_n_m(),
                 l.surge_margin_min()};
+  // Ratings (power available): unique names, a TOT limit each, at or below the red line.
+  for (int i = 0; i < e.ratings_size(); ++i) {
+    const auto& r = e.ratings(i);
+    auto rc = c.Child("ratings[" + std::to_string(i) + "]");
+    rc.Check(!r.name().empty(), "name", "\"\"", "a rating name (take-off, max-continuous, ...)");
+    for (int j = 0; j < i; ++j) {
+      rc.Check(e.ratings(j).name() != r.name(), "name", "\"" + r.name() + "\"",
+               "unique among the ratings");
+    }
+    rc.Positive("tot_max_K", r.tot_max_k());
+    rc.Check(!(l.tot_max_k() > 0.0) || r.tot_max_k() <= l.tot_max_k(), "tot_max_K",
+             std::to_string(r.tot_max_k()), "at or below limits.tot_max_K (the red line)");
+    rc.Check(r.duration_s() >= 0.0, "duration_s", std::to_string(r.duration_s()), ">= 0");
+    def.ratings.push_back({r.name(), r.tot_max_k(), r.duration_s()});
+  }
   // Calibration knobs.
   if (e.has_calibration()) {
     auto kc = c.Child("calibration");

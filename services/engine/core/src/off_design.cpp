@@ -571,13 +571,48 @@ EngineResult SolveOffDesign(const EngineModel& m, const AmbientCondition& ambien
   return res;
 }
 
+RatingLimits DefaultRatingLimits(const EngineModel& m) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const auto& lim = m.definition.limits;
+  return {"default", m.tot_limit_K, lim.n1_max_pct > 0.0 ? lim.n1_max_pct : inf,
+          lim.t4_max_K > 0.0 ? lim.t4_max_K : inf, lim.torque_max_N_m > 0.0 ? lim.torque_max_N_m : inf};
+}
+
+std::optional<RatingLimits> LimitsForRating(const EngineModel& m, const std::string& rating,
+                                            std::string* why) {
+  std::string names;
+  for (const auto& r : m.definition.ratings) {
+    if (r.name == rating) {
+      auto l = DefaultRatingLimits(m);
+      l.rating = r.name;
+      // Relative rule (methodology §3.2): the rating keeps its distance below the red line.
+      l.tot_K = m.tot_limit_relative ? m.tot_limit_K + (r.tot_max_K - m.definition.limits.tot_max_K)
+                                     : r.tot_max_K;
+      return l;
+    }
+    names += (names.empty() ? "" : ", ") + r.name;
+  }
+  if (why != nullptr) {
+    *why = "engine " + m.definition.name + " has no rating '" + rating + "' (it has: " +
+           (names.empty() ? "none" : names) + ")";
+  }
+  return std::nullopt;
+}
+
 PowerAvailable SolvePowerAvailable(const EngineModel& m, const AmbientCondition& ambient,
                                    const Options& options) {
+  return SolvePowerAvailable(m, ambient, DefaultRatingLimits(m), options);
+}
+
+PowerAvailable SolvePowerAvailable(const EngineModel& m, const AmbientCondition& ambient,
+                                   const RatingLimits& limits, const Options& options) {
   PowerAvailable out;
-  const double tot_lim = m.tot_limit_K;
-  const double n1_lim = m.definition.limits.n1_max_pct;
-  const double t4_lim = m.definition.limits.t4_max_K > 0.0 ? m.definition.limits.t4_max_K
-                                                           : std::numeric_limits<double>::infinity();
+  const double tot_lim = limits.tot_K;
+  const double n1_lim = limits.n1_pct;
+  const double t4_lim = limits.t4_K;
+  // Output-shaft torque at the governed N2: P / omega.
+  const double omega = 2.0 * kPi * m.definition.output_shaft_rpm / 60.0;
+  const double torque_lim = limits.torque_N_m;
   std::optional<std::vector<double>> warm;
   // g(P) = the largest of the limit ratios minus one; increasing with power.
   auto g = [&](double p, EngineResult* r, std::string* which) {
@@ -590,6 +625,8 @@ PowerAvailable SolvePowerAvailable(const EngineModel& m, const AmbientCondition&
     *which = "tot";
     if (n1_pct / n1_lim - 1.0 > v) { v = n1_pct / n1_lim - 1.0; *which = "n1"; }
     if (s.tt4_K / t4_lim - 1.0 > v) { v = s.tt4_K / t4_lim - 1.0; *which = "tet"; }
+    const double torque = p / omega;
+    if (torque / torque_lim - 1.0 > v) { v = torque / torque_lim - 1.0; *which = "torque"; }
     return v;
   };
   double p_lo = 0.0, g_lo = -1.0;

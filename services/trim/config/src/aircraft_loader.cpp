@@ -126,6 +126,9 @@ LoadedAircraft Convert(config::LoadedDocument doc, const std::string& path) {
   const auto& p = a.power_budget();
   m.power = {p.engine_count(), p.transmission_loss_fraction(), p.tail_drive_loss_fraction(),
              p.accessory_power_kw() * 1e3, p.power_available_per_engine_kw() * 1e3};
+  m.power.max_continuous_per_engine_W = p.max_continuous_power_per_engine_kw() > 0.0
+                                            ? p.max_continuous_power_per_engine_kw() * 1e3
+                                            : m.power.power_available_per_engine_W;
   m.power.intake_momentum_drag = p.intake_momentum_drag();
   m.power.intake_mass_flow_per_engine_kg_per_s = p.intake_mass_flow_per_engine_kg_per_s();
   if (p.intake_momentum_drag() && !(p.intake_mass_flow_per_engine_kg_per_s() > 0.0)) {
@@ -138,6 +141,7 @@ LoadedAircraft Convert(config::LoadedDocument doc, const std::string& path) {
   }
   m.delta_drag_area_m2 = a.drag_area_calibration().delta_drag_area_m2();
   m.operating_mass_kg = a.operating_mass_kg();
+  m.hover_ige_skid_height_m = a.hover_ige_skid_height_m();
   m.max_takeoff_mass_kg = a.max_takeoff_mass_kg();
   m.vne_cas_m_per_s = a.vne_cas_m_per_s();
   m.vne_reduced_above_mass_kg = a.vne_reduced_above_mass_kg();

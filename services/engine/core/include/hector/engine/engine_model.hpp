@@ -90,6 +90,14 @@ struct EngineLimits {
   double surge_margin_min = 0.0;         // fraction; 0 = no check
 };
 
+/// An engine rating (power available): its TOT limit, real value (see EngineModel::tot_limit_K
+/// for the relative rule); the other limits are EngineLimits'.
+struct EngineRating {
+  std::string name;
+  double tot_max_K = 0.0;
+  double duration_s = 0.0;  // 0 = continuous
+};
+
 /// Where the engine is: geometric altitude, flight Mach (= intake Mach) and ISA deviation.
 struct AmbientCondition {
   double altitude_m = 0.0;
@@ -121,6 +129,7 @@ struct EngineDefinition {
   double output_shaft_rpm = 0.0;            // at N2 100 %
   Calibration calibration;
   EngineLimits limits;
+  std::vector<EngineRating> ratings;
   /// Throws hector::ModelError (field and rule) on an impossible definition.
   void Validate() const;
 };

@@ -94,7 +94,7 @@ void AssessLimits(const EngineModel& model, EngineResult* result);
 
 /// Power available at a limit: the largest output-shaft power with TOT and N1 (and TET) at or
 /// below their limits, at an ambient state. `limiting` names the limit reached ("tot", "n1",
-/// "tet").
+/// "tet", "torque").
 struct PowerAvailable {
   Summary summary;
   double shaft_power_W = 0.0;
@@ -102,7 +102,24 @@ struct PowerAvailable {
   EngineResult point;
   bool converged() const { return summary.status == Summary::Status::kConverged; }
 };
+/// The limits a power-available search stops at. TOT is the limit in use (model-relative when the
+/// model's design TOT is far from the red line); infinity = no limit.
+struct RatingLimits {
+  std::string rating;  // name, for messages
+  double tot_K = 0.0;
+  double n1_pct = 0.0;
+  double t4_K = 0.0;
+  double torque_N_m = 0.0;
+};
+/// The limits of the model's default check (limits.tot_max_K in use, N1, TET, torque).
+RatingLimits DefaultRatingLimits(const EngineModel& model);
+/// The limits of a named rating of the document; nullopt (and `why`) for an unknown name.
+std::optional<RatingLimits> LimitsForRating(const EngineModel& model, const std::string& rating,
+                                            std::string* why);
+
 PowerAvailable SolvePowerAvailable(const EngineModel& model, const AmbientCondition& ambient,
                                    const Options& options = {});
+PowerAvailable SolvePowerAvailable(const EngineModel& model, const AmbientCondition& ambient,
+                                   const RatingLimits& limits, const Options& options = {});
 
 }  // namespace hector::engine

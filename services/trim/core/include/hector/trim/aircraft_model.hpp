@@ -99,7 +99,8 @@ struct PowerBudgetModel {
   double transmission_loss_fraction = 0.0;
   double tail_drive_loss_fraction = 0.0;
   double accessory_power_W = 0.0;
-  double power_available_per_engine_W = 0.0;
+  double power_available_per_engine_W = 0.0;  // take-off, transmission limit
+  double max_continuous_per_engine_W = 0.0;    // transmission limit (performance charts)
   // Intake momentum drag (methodology §2.1): when the engine model credits ram pressure
   // recovery at speed, the trim adds the momentum of the captured air, engine_count × ṁ × V,
   // as a drag along the free stream at the CG — both or neither. Off by default.
@@ -118,6 +119,7 @@ struct AircraftModel {
   double delta_drag_area_m2 = 0.0;  // the single calibration Δf (methodology §2.1)
   double operating_mass_kg = 0.0;
   double max_takeoff_mass_kg = 0.0;
+  double hover_ige_skid_height_m = 0.0;  // performance charts: IGE hover ceiling
   double vne_cas_m_per_s = 0.0;
   /// Above this gross mass VNE is reduced by vne_reduction_fraction (flight manual; 0 = never).
   double vne_reduced_above_mass_kg = 0.0;
