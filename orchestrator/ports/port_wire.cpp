@@ -136,6 +136,7 @@ v1::EngineRatingRequest ToRatingRequest(const std::vector<mission::RatingQuery>&
     p.altitude_m(q.altitude_m);
     p.mach(q.mach);
     p.isa_dev_K(q.isa_dev_K);
+    CopyWarm(q.warm_start, p.warm_start());
     r.points().push_back(std::move(p));
   }
   return r;

@@ -28,6 +28,13 @@ if(TARGET hector_mission_job)
                LIBS hector_mission_job hector_validation_support)
 endif()
 
+# Performance charts of the Bo 105 on the real models (issue 14; tests/validation/bo105_performance).
+if(TARGET hector_mission_job)
+  hector_gtest(bo105_performance_validation_test validation TIMEOUT 600
+               SOURCES ${PROJECT_SOURCE_DIR}/tests/validation/bo105_performance/bo105_performance_test.cpp
+               LIBS hector_mission_job hector_validation_support)
+endif()
+
 # The performance curve's searches (issue 14) against fake ports with an analytic power curve.
 hector_gtest(performance_test unit SOURCES performance_test.cpp LIBS hector_mission_core)
 hector_gtest(cli_performance_test unit TIMEOUT 120 SOURCES cli_performance_test.cpp

@@ -26,6 +26,18 @@ bool ParseFinite(const std::string& s, double& v) {
   return !in.fail() && (in.eof() || (in >> std::ws).eof()) && std::isfinite(v);
 }
 
+/// A flight point as a segment (what MakeTrimQuery and MakeEngineQuery read).
+Segment AsSegment(const FlightPointQuery& p) {
+  Segment s;
+  s.airspeed_m_per_s = p.airspeed_m_per_s;
+  s.climb_rate_m_per_s = p.climb_rate_m_per_s;
+  s.altitude_msl_m = p.altitude_m;
+  s.altitude_agl_m = p.height_agl_m;
+  s.intake_mach =
+      p.airspeed_m_per_s / isa::AtGeometric(p.altitude_m, p.isa_dev_K).speed_of_sound_m_per_s;
+  return s;
+}
+
 }  // namespace
 
 std::optional<std::vector<FuelFlowReferencePoint>> ReadFuelFlowReference(const std::string& path,
@@ -96,29 +108,20 @@ double PerEnginePower_W(const TrimAnswer& trim, int engine_count) {
   return trim.total_power_W / static_cast<double>(engine_count);
 }
 
-std::vector<FlightPointAnswer> EvaluateFlightPoints(TrimPort& trim, EnginePort& engine, int engine_count,
-                                                    const std::vector<FlightPointQuery>& points) {
+std::vector<FlightPointAnswer> TrimFlightPoints(TrimPort& trim, int engine_count,
+                                                const std::vector<FlightPointQuery>& points) {
   std::vector<FlightPointAnswer> out(points.size());
   if (points.empty()) return out;
-  // Each point as a segment, so the requests come from the loop's own MakeTrimQuery and
-  // MakeEngineQuery (flight Mach = TAS / a at the point's ambient state, as the segmenter sets it).
-  std::vector<Segment> segments(points.size());
+  // Each point as a segment, so the requests come from the loop's own MakeTrimQuery (flight
+  // Mach = TAS / a at the point's ambient state, as the segmenter sets it).
   std::vector<TrimQuery> tq;
   tq.reserve(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const auto& p = points[i];
-    auto& s = segments[i];
-    s.airspeed_m_per_s = p.airspeed_m_per_s;
-    s.climb_rate_m_per_s = p.climb_rate_m_per_s;
-    s.altitude_msl_m = p.altitude_m;
-    s.altitude_agl_m = p.height_agl_m;
-    s.intake_mach =
-        p.airspeed_m_per_s / isa::AtGeometric(p.altitude_m, p.isa_dev_K).speed_of_sound_m_per_s;
-    tq.push_back(MakeTrimQuery(s, p.gross_mass_kg, p.isa_dev_K, {}));
+    const auto s = AsSegment(points[i]);
+    out[i].mach = s.intake_mach;
+    tq.push_back(MakeTrimQuery(s, points[i].gross_mass_kg, points[i].isa_dev_K, {}));
   }
   auto trims = trim.Submit(std::move(tq)).get();
-  std::vector<EngineQuery> eq;
-  std::vector<std::size_t> index;
   for (std::size_t i = 0; i < points.size(); ++i) {
     auto& a = out[i];
     if (i >= trims.size()) {
@@ -132,8 +135,19 @@ std::vector<FlightPointAnswer> EvaluateFlightPoints(TrimPort& trim, EnginePort& 
       continue;
     }
     a.per_engine_power_W = PerEnginePower_W(a.trim, engine_count);
-    a.mach = segments[i].intake_mach;
-    eq.push_back(MakeEngineQuery(segments[i], a.per_engine_power_W, points[i].isa_dev_K, {}));
+  }
+  return out;
+}
+
+std::vector<FlightPointAnswer> EvaluateFlightPoints(TrimPort& trim, EnginePort& engine, int engine_count,
+                                                    const std::vector<FlightPointQuery>& points) {
+  auto out = TrimFlightPoints(trim, engine_count, points);
+  std::vector<EngineQuery> eq;
+  std::vector<std::size_t> index;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto& a = out[i];
+    if (!a.trim.ok || !a.trim.converged) continue;
+    eq.push_back(MakeEngineQuery(AsSegment(points[i]), a.per_engine_power_W, points[i].isa_dev_K, {}));
     index.push_back(i);
   }
   if (eq.empty()) return out;

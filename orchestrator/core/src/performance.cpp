@@ -158,30 +158,45 @@ PerformanceCurve EvaluatePerformanceCurve(TrimPort& trim, EnginePort& engine, in
   return c;
 }
 
+std::vector<RatedPower> RatePower(EnginePort& engine, int engine_count, double transmission_per_engine_W,
+                                  std::vector<RatingQuery> queries) {
+  const auto answers = engine.SubmitRating(queries).get();
+  std::vector<RatedPower> out(queries.size());
+  for (std::size_t i = 0; i < queries.size(); ++i) {
+    auto& o = out[i];
+    if (i >= answers.size()) {
+      o.power.message = "engine " + queries[i].rating + " rating: no answer";
+      continue;
+    }
+    const auto& a = answers[i];
+    if (!a.ok) {
+      o.power.message = "engine " + queries[i].rating + " rating: " + a.message;
+      continue;
+    }
+    double per_engine = a.shaft_power_W;
+    o.power.limited_by = "engine:" + a.limiting;
+    if (transmission_per_engine_W > 0.0 && transmission_per_engine_W <= per_engine) {
+      per_engine = transmission_per_engine_W;
+      o.power.limited_by = "transmission";
+    }
+    o.power.ok = true;
+    o.power.total_W = engine_count * per_engine;
+    o.warm_start = a.point.warm_start;
+  }
+  return out;
+}
+
 PowerAvailable EvaluatePowerAvailable(EnginePort& engine, int engine_count, const std::string& rating,
                                       double transmission_per_engine_W, double altitude_m,
-                                      double mach, double isa_dev_K) {
-  PowerAvailable out;
+                                      double mach, double isa_dev_K,
+                                      const std::vector<double>& warm_start) {
   RatingQuery q;
   q.rating = rating;
   q.altitude_m = altitude_m;
   q.mach = mach;
   q.isa_dev_K = isa_dev_K;
-  const auto answers = engine.SubmitRating({q}).get();
-  const auto& a = answers.at(0);
-  if (!a.ok) {
-    out.message = "engine " + rating + " rating: " + a.message;
-    return out;
-  }
-  double per_engine = a.shaft_power_W;
-  out.limited_by = "engine:" + a.limiting;
-  if (transmission_per_engine_W > 0.0 && transmission_per_engine_W <= per_engine) {
-    per_engine = transmission_per_engine_W;
-    out.limited_by = "transmission";
-  }
-  out.ok = true;
-  out.total_W = engine_count * per_engine;
-  return out;
+  q.warm_start = warm_start;
+  return RatePower(engine, engine_count, transmission_per_engine_W, {q}).at(0).power;
 }
 
 namespace {
@@ -198,7 +213,8 @@ struct PowerPoint {
 };
 
 PowerPoint EvaluatePowerPoint(TrimPort& trim, EnginePort& engine, int engine_count,
-                              const PerformanceCurveRequest& r, double kt) {
+                              const PerformanceCurveRequest& r, double kt,
+                              std::vector<double>* warm_start) {
   PowerPoint p;
   const auto a = EvaluateFlightPoints(trim, engine, engine_count, {Query(r, kt)}).at(0);
   if (!a.trim.ok || !a.trim.converged) {
@@ -206,13 +222,20 @@ PowerPoint EvaluatePowerPoint(TrimPort& trim, EnginePort& engine, int engine_cou
     return p;
   }
   p.above_vne = (a.trim.flags & 2u) != 0u;  // trim::kFlagAboveVne
-  const auto pa = EvaluatePowerAvailable(engine, engine_count, "max-continuous",
-                                         r.transmission_mcp_per_engine_W, r.altitude_m, a.mach,
-                                         r.isa_dev_K);
+  RatingQuery rq;
+  rq.rating = "max-continuous";
+  rq.altitude_m = r.altitude_m;
+  rq.mach = a.mach;
+  rq.isa_dev_K = r.isa_dev_K;
+  rq.warm_start = *warm_start;
+  const auto rated = RatePower(engine, engine_count, r.transmission_mcp_per_engine_W, {rq}).at(0);
+  const auto& pa = rated.power;
   if (!pa.ok) {
     p.reason = pa.message;
     return p;
   }
+  // The first rating of the search warm-starts every later one (a fixed rule).
+  if (warm_start->empty()) *warm_start = rated.warm_start;
   p.ok = true;
   p.required_W = a.trim.total_power_W;
   p.excess_W = pa.total_W - p.required_W;
@@ -224,7 +247,8 @@ PowerPoint EvaluatePowerPoint(TrimPort& trim, EnginePort& engine, int engine_cou
 /// spare, step up until the power runs out (or VNE, or the trim fails), then bisect.
 void FindMaxLevelSpeed(TrimPort& trim, EnginePort& engine, int engine_count, PerformanceCurve& c) {
   const auto& r = c.request;
-  auto eval = [&](double kt) { return EvaluatePowerPoint(trim, engine, engine_count, r, kt); };
+  std::vector<double> warm;
+  auto eval = [&](double kt) { return EvaluatePowerPoint(trim, engine, engine_count, r, kt, &warm); };
   // The fastest grid speed that trims inside VNE with power to spare.
   double lo = -1.0;
   PowerPoint plo;
@@ -340,82 +364,87 @@ void FindMaxRateOfClimb(TrimPort& trim, EnginePort& engine, int engine_count, Pe
   c.max_rate_of_climb_m_per_s = x1;
 }
 
-/// Illinois regula falsi for the highest altitude with f(h) >= 0, f decreasing.
-CeilingValue SolveCeiling(const std::function<std::optional<std::pair<double, std::string>>(double)>& f,
+/// f(h) = power available - scale x power required to hover, at one altitude.
+struct CeilingSample {
+  bool ok = false;  // trimmed and rated
+  double f_W = 0.0;
+  std::string bound;   // what bounds the power available there
+  std::string reason;  // why not ok
+};
+
+/// The highest altitude with f >= 0: the first sign change (or failure) on the grid brackets it,
+/// then Illinois regula falsi (bisection where the upper end does not trim) with `refine`.
+CeilingValue SolveCeiling(const std::vector<double>& grid_m, const std::vector<CeilingSample>& grid,
+                          const std::function<CeilingSample(double, std::size_t)>& refine,
                           const HoverCeilingRequest& r) {
   CeilingValue out;
-  auto eval = [&](double h) {
-    ++out.evaluations;
-    return f(h);
-  };
-  const auto f0 = eval(0.0);
-  if (!f0) {
-    out.reason = "hover at sea level does not trim";
+  out.evaluations = static_cast<int>(grid.size());
+  if (!grid[0].ok) {
+    out.reason = "hover at " + std::to_string(grid_m[0]) + " m: " + grid[0].reason;
     return out;
   }
-  if (f0->first < 0.0) {
+  if (grid[0].f_W < 0.0) {
     out.reason = "power required to hover at sea level is above the power available by " +
-                 std::to_string(-f0->first / 1e3) + " kW (" + f0->second + ")";
-    out.limited_by = f0->second;
+                 std::to_string(-grid[0].f_W / 1e3) + " kW (" + grid[0].bound + ")";
+    out.limited_by = grid[0].bound;
     return out;
   }
-  double a = 0.0, fa = f0->first;
-  double b = r.max_altitude_m;
-  auto fbo = eval(b);
-  if (fbo && fbo->first >= 0.0) {
-    out.altitude_m = b;
+  std::size_t i = 0;
+  while (i + 1 < grid.size() && grid[i + 1].ok && grid[i + 1].f_W >= 0.0) ++i;
+  if (i + 1 == grid.size()) {
+    out.altitude_m = grid_m[i];
     out.limited_by = "search-bound";
     out.reason = "hovers at the search bound";
     return out;
   }
-  // Where the hover fails to trim (rotor stall high up) the aircraft cannot hover: bisect to a
-  // trimmable upper end first.
-  while (!fbo && b - a > r.tolerance_m && out.evaluations < r.max_evaluations) {
+  double a = grid_m[i], b = grid_m[i + 1];
+  CeilingSample sa = grid[i], sb = grid[i + 1];
+  auto eval = [&](double h) {
+    ++out.evaluations;
+    return refine(h, i);
+  };
+  // Where the hover fails (rotor stall, no rating) the aircraft cannot hover: bisect to an upper
+  // end that evaluates.
+  while (!sb.ok && b - a > r.tolerance_m && out.evaluations < r.max_evaluations) {
     const double m = 0.5 * (a + b);
-    const auto fm = eval(m);
-    if (fm && fm->first >= 0.0) {
-      a = m, fa = fm->first;
+    const auto sm = eval(m);
+    if (sm.ok && sm.f_W >= 0.0) {
+      a = m, sa = sm;
     } else {
-      b = m, fbo = fm;
+      b = m, sb = sm;
     }
   }
-  std::string limited_by = f0->second;
-  if (!fbo) {
+  if (!sb.ok) {
     out.altitude_m = a;
     out.limited_by = "trim";
-    out.reason = "hover does not trim above " + std::to_string(a) + " m";
+    out.reason = "hover does not evaluate above " + std::to_string(a) + " m: " + sb.reason;
     return out;
   }
-  double fb = fbo->first;
+  double fa = sa.f_W, fb = sb.f_W;
   int side = 0;
   while (b - a > r.tolerance_m && out.evaluations < r.max_evaluations) {
     double m = b - fb * (b - a) / (fb - fa);
-    // Keep the iterate inside the bracket (and move at least a tolerance from the ends).
-    m = std::clamp(m, a + 0.5 * r.tolerance_m, b - 0.5 * r.tolerance_m);
-    const auto fm = eval(m);
-    if (!fm || fm->first < 0.0) {
+    m = std::clamp(m, a + 0.25 * r.tolerance_m, b - 0.25 * r.tolerance_m);
+    const auto sm = eval(m);
+    if (!sm.ok || sm.f_W < 0.0) {
       b = m;
-      fb = fm ? fm->first : fb;
+      if (sm.ok) fb = sm.f_W;
       if (side == -1) fa *= 0.5;
       side = -1;
     } else {
-      a = m;
-      fa = fm->first;
-      limited_by = fm->second;
+      a = m, sa = sm, fa = sm.f_W;
       if (side == 1) fb *= 0.5;
       side = 1;
-    }
-    if (fm && std::abs(fm->first) < 1.0) {  // within 1 W of the power available
-      a = b = m;
-      limited_by = fm->second;
+      if (sm.f_W < 1.0) break;  // within 1 W of the power available
     }
   }
-  if (b - a > r.tolerance_m) {
-    out.reason = "the ceiling search did not converge in " + std::to_string(out.evaluations) + " evaluations";
+  if (b - a > r.tolerance_m && !(sa.f_W < 1.0)) {
+    out.reason = "the ceiling search did not converge in " + std::to_string(out.evaluations) +
+                 " evaluations";
     return out;
   }
   out.altitude_m = a;
-  out.limited_by = limited_by;
+  out.limited_by = sa.bound;
   return out;
 }
 
@@ -426,42 +455,66 @@ HoverCeiling EvaluateHoverCeiling(TrimPort& trim, EnginePort& engine,
                                   const HoverCeilingRequest& request) {
   HoverCeiling c;
   c.request = request;
-  // Take-off power available at an altitude (static: Mach 0), cached per altitude within this
-  // ceiling (the ends of the brackets are shared by the six searches).
-  std::map<double, PowerAvailable> available;
-  auto power_available = [&](double h) -> const PowerAvailable& {
-    auto it = available.find(h);
-    if (it == available.end()) {
-      it = available
-               .emplace(h, EvaluatePowerAvailable(engine, study.engine_count, "take-off",
-                                                  study.transmission_takeoff_per_engine_W, h, 0.0,
-                                                  request.isa_dev_K))
-               .first;
+  std::vector<double> grid_m;
+  for (double h = 0.0; h < request.max_altitude_m + 1e-9; h += request.grid_step_m) grid_m.push_back(h);
+  if (grid_m.back() < request.max_altitude_m) grid_m.push_back(request.max_altitude_m);
+  // Take-off power available (static: Mach 0) up the grid, each altitude warm-started from the one
+  // below (a fixed rule: the same request gives the same answer whatever else runs).
+  std::vector<RatedPower> rated;
+  for (double h : grid_m) {
+    RatingQuery q;
+    q.rating = "take-off";
+    q.altitude_m = h;
+    q.isa_dev_K = request.isa_dev_K;
+    if (!rated.empty()) q.warm_start = rated.back().warm_start;
+    rated.push_back(RatePower(engine, study.engine_count, study.transmission_takeoff_per_engine_W, {q}).at(0));
+    if (!rated.back().power.ok) rated.back().warm_start.clear();
+  }
+  auto hover_query = [&](double h, double skid_height_m) {
+    FlightPointQuery q;
+    q.altitude_m = h;
+    q.isa_dev_K = request.isa_dev_K;
+    q.gross_mass_kg = request.gross_mass_kg;
+    q.height_agl_m = skid_height_m;
+    return q;
+  };
+  auto sample = [](const FlightPointAnswer& a, const PowerAvailable& pa, double scale) {
+    CeilingSample s;
+    if (!a.trim.ok || !a.trim.converged) {
+      s.reason = a.message;
+      return s;
     }
-    return it->second;
+    if (!pa.ok) {
+      s.reason = pa.message;
+      return s;
+    }
+    s.ok = true;
+    s.f_W = pa.total_W - scale * a.trim.total_power_W;
+    s.bound = pa.limited_by;
+    return s;
   };
-  auto search = [&](double skid_height_m, double power_scale) {
-    return SolveCeiling(
-        [&](double h) -> std::optional<std::pair<double, std::string>> {
-          FlightPointQuery q;
-          q.altitude_m = h;
-          q.isa_dev_K = request.isa_dev_K;
-          q.gross_mass_kg = request.gross_mass_kg;
-          q.height_agl_m = skid_height_m;
-          const auto a = EvaluateFlightPoints(trim, engine, study.engine_count, {q}).at(0);
-          if (!a.trim.ok || !a.trim.converged) return std::nullopt;
-          const auto& pa = power_available(h);
-          if (!pa.ok) return std::nullopt;
-          return std::make_pair(pa.total_W - power_scale * a.trim.total_power_W, pa.limited_by);
-        },
-        request);
-  };
-  c.oge = search(-1.0, 1.0);
-  c.ige = search(request.ige_skid_height_m, 1.0);
-  c.oge_power_minus5 = search(-1.0, 0.95);
-  c.oge_power_plus5 = search(-1.0, 1.05);
-  c.ige_power_minus5 = search(request.ige_skid_height_m, 0.95);
-  c.ige_power_plus5 = search(request.ige_skid_height_m, 1.05);
+  for (bool ige : {false, true}) {
+    const double skid = ige ? request.ige_skid_height_m : -1.0;
+    std::vector<FlightPointQuery> q;
+    for (double h : grid_m) q.push_back(hover_query(h, skid));
+    const auto trims = TrimFlightPoints(trim, study.engine_count, q);
+    for (double scale : {1.0, 0.95, 1.05}) {
+      std::vector<CeilingSample> grid;
+      for (std::size_t i = 0; i < grid_m.size(); ++i) grid.push_back(sample(trims[i], rated[i].power, scale));
+      auto refine = [&](double h, std::size_t below) {
+        const auto t = TrimFlightPoints(trim, study.engine_count, {hover_query(h, skid)}).at(0);
+        const auto pa = EvaluatePowerAvailable(engine, study.engine_count, "take-off",
+                                               study.transmission_takeoff_per_engine_W, h, 0.0,
+                                               request.isa_dev_K, rated[below].warm_start);
+        return sample(t, pa, scale);
+      };
+      auto value = SolveCeiling(grid_m, grid, refine, request);
+      auto& slot = scale == 1.0    ? (ige ? c.ige : c.oge)
+                   : scale < 1.0 ? (ige ? c.ige_power_minus5 : c.oge_power_minus5)
+                                 : (ige ? c.ige_power_plus5 : c.oge_power_plus5);
+      slot = std::move(value);
+    }
+  }
   c.limited_by = c.oge.limited_by;
   return c;
 }

@@ -509,6 +509,7 @@ Json J(const v1::EngineRatingPoint& s) {
   F(altitude_m);
   F(mach);
   F(isa_dev_K);
+  F(warm_start);
   return j;
 }
 

@@ -86,13 +86,22 @@ Status SolveRatingBatch(const EngineModel& engine, const v1::EngineRatingRequest
       status = {StatusCode::kBadRequest, where + problem};
     } else if (!limits) {
       status = {StatusCode::kBadRequest, where + "rating: " + why};
+    } else if (!in.warm_start().empty() &&
+               in.warm_start().size() != static_cast<std::size_t>(engine.unknown_count())) {
+      status = {StatusCode::kBadRequest,
+                where + "warm_start has " + std::to_string(in.warm_start().size()) +
+                    " values, this engine has " + std::to_string(engine.unknown_count()) + " unknowns"};
     }
     if (status.ok()) {
       const auto t0 = std::chrono::steady_clock::now();
       PowerAvailable pa;
       try {
+        std::optional<std::vector<double>> warm;
+        if (!in.warm_start().empty()) {
+          warm = std::vector<double>(in.warm_start().begin(), in.warm_start().end());
+        }
         pa = SolvePowerAvailable(engine, {in.altitude_m(), in.mach(), in.isa_dev_K()}, *limits,
-                                 options);
+                                 options, warm);
       } catch (const ModelError& err) {
         pa.summary.status = Summary::Status::kFailure;
         pa.summary.message = err.what();

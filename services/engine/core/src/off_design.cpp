@@ -9,6 +9,7 @@
 
 #include "elements.hpp"
 #include "hector/common/errors.hpp"
+#include "hector/common/isa.hpp"
 
 namespace hector::engine {
 
@@ -605,7 +606,8 @@ PowerAvailable SolvePowerAvailable(const EngineModel& m, const AmbientCondition&
 }
 
 PowerAvailable SolvePowerAvailable(const EngineModel& m, const AmbientCondition& ambient,
-                                   const RatingLimits& limits, const Options& options) {
+                                   const RatingLimits& limits, const Options& options,
+                                   const std::optional<std::vector<double>>& warm_start) {
   PowerAvailable out;
   const double tot_lim = limits.tot_K;
   const double n1_lim = limits.n1_pct;
@@ -613,7 +615,7 @@ PowerAvailable SolvePowerAvailable(const EngineModel& m, const AmbientCondition&
   // Output-shaft torque at the governed N2: P / omega.
   const double omega = 2.0 * kPi * m.definition.output_shaft_rpm / 60.0;
   const double torque_lim = limits.torque_N_m;
-  std::optional<std::vector<double>> warm;
+  std::optional<std::vector<double>> warm = warm_start;
   // g(P) = the largest of the limit ratios minus one; increasing with power.
   auto g = [&](double p, EngineResult* r, std::string* which) {
     *r = SolveOffDesign(m, ambient, p, options, warm);
@@ -630,7 +632,14 @@ PowerAvailable SolvePowerAvailable(const EngineModel& m, const AmbientCondition&
     return v;
   };
   double p_lo = 0.0, g_lo = -1.0;
-  double p = m.references.shaft_power_W;
+  // First guess: the design power at the same corrected power, P delta sqrt(theta) (against the
+  // design ambient): close to the limit at the design ambient, below it high and hot, so the
+  // search starts where the solve converges and walks up warm-started.
+  const auto amb = isa::AtGeometric(ambient.altitude_m, ambient.isa_dev_K);
+  const auto design_amb = isa::AtGeometric(m.definition.design_ambient.altitude_m,
+                                           m.definition.design_ambient.isa_dev_K);
+  double p = m.references.shaft_power_W * (amb.pressure_Pa / design_amb.pressure_Pa) *
+             std::sqrt(amb.temperature_K / design_amb.temperature_K);
   EngineResult r;
   std::string which;
   double gv = g(p, &r, &which);
@@ -642,8 +651,10 @@ PowerAvailable SolvePowerAvailable(const EngineModel& m, const AmbientCondition&
     gv = g(p, &r, &which);
     ++evals;
   }
+  double p_fail = 0.0;  // the lowest power found not to converge
   while ((!std::isfinite(gv) || gv >= 0.0) && evals < 20 && p > 1e3) {
     if (std::isfinite(gv)) break;
+    p_fail = p;
     p *= 0.85;
     gv = g(p, &r, &which);
     ++evals;
@@ -653,6 +664,34 @@ PowerAvailable SolvePowerAvailable(const EngineModel& m, const AmbientCondition&
     out.summary.message = "no converged point to start from: " + r.summary.message;
     out.summary.iterations = evals;
     return out;
+  }
+  // Inside the limits below a power that does not converge: bisect between them for a converged
+  // point at or past a limit (the limit lies below where the solve stops converging).
+  if (gv < 0.0 && p_fail > 0.0) {
+    double lo = p, hi = p_fail;
+    p_lo = p, g_lo = gv;
+    for (int it = 0; it < 30 && gv < 0.0; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      EngineResult rm;
+      std::string wm;
+      const double gm = g(mid, &rm, &wm);
+      ++evals;
+      if (!std::isfinite(gm)) {
+        hi = mid;
+      } else if (gm < 0.0) {
+        lo = mid, p_lo = mid, g_lo = gm;
+      } else {
+        p = mid, gv = gm, r = rm, which = wm;
+      }
+      if (hi - lo < 1e-6 * hi) break;
+    }
+    if (gv < 0.0) {
+      out.summary.status = Summary::Status::kNoConvergence;
+      out.summary.message = "the engine does not converge above " + Num(lo) +
+                            " W, inside every limit there";
+      out.summary.iterations = evals;
+      return out;
+    }
   }
   double p_hi = p, g_hi = gv;
   if (g_hi < 0.0) {

@@ -41,6 +41,11 @@ double PerEnginePower_W(const TrimAnswer& trim, int engine_count);
 std::vector<FlightPointAnswer> EvaluateFlightPoints(TrimPort& trim, EnginePort& engine, int engine_count,
                                                     const std::vector<FlightPointQuery>& points);
 
+/// The trim of every point only (one trim request; `mach` and `per_engine_power_W` filled, no
+/// engine answer, `ok` stays false): for studies that need the power required and not the fuel.
+std::vector<FlightPointAnswer> TrimFlightPoints(TrimPort& trim, int engine_count,
+                                                const std::vector<FlightPointQuery>& points);
+
 /// One row of a measured fuel-flow reference (the flight manual's level-flight line).
 struct FuelFlowReferencePoint {
   double airspeed_kt = 0.0;

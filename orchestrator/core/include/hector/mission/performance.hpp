@@ -84,6 +84,7 @@ struct HoverCeilingRequest {
   double isa_dev_K = 0.0;
   double ige_skid_height_m = 1.0;  // the aircraft document's hover_ige_skid_height_m
   double max_altitude_m = 8000.0;  // search bound
+  double grid_step_m = 500.0;      // the first pass: every grid altitude in one batch
   double tolerance_m = 1.0;
   int max_evaluations = 40;
 };
@@ -105,9 +106,21 @@ struct HoverCeiling {
 
 /// The take-off (hover ceilings) or maximum-continuous power available of the aircraft at a flight
 /// state: engine_count x min(transmission limit per engine, the engine's rating at that ambient).
+/// `warm_start`: the engine unknowns of a nearby rating answer (RatedPower::warm_start), chosen by
+/// a fixed rule so that the answer does not depend on the order of evaluation.
 PowerAvailable EvaluatePowerAvailable(EnginePort& engine, int engine_count, const std::string& rating,
                                       double transmission_per_engine_W, double altitude_m,
-                                      double mach, double isa_dev_K);
+                                      double mach, double isa_dev_K,
+                                      const std::vector<double>& warm_start = {});
+
+/// A power available with the engine unknowns at its limit (to warm-start a neighbour).
+struct RatedPower {
+  PowerAvailable power;
+  std::vector<double> warm_start;
+};
+/// Every query in one rating request.
+std::vector<RatedPower> RatePower(EnginePort& engine, int engine_count, double transmission_per_engine_W,
+                                  std::vector<RatingQuery> queries);
 
 struct PerformanceStudyRequest;
 /// One hover ceiling (OGE, IGE and their +-5 % hover-power sensitivities).

@@ -95,6 +95,7 @@ struct RatingQuery {
   double altitude_m = 0.0;  // geometric, above mean sea level
   double mach = 0.0;        // flight Mach number
   double isa_dev_K = 0.0;
+  std::vector<double> warm_start;  // a nearby point's engine unknowns; empty = cold
 };
 
 struct RatingAnswer {

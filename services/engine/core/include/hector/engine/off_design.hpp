@@ -119,7 +119,10 @@ std::optional<RatingLimits> LimitsForRating(const EngineModel& model, const std:
 
 PowerAvailable SolvePowerAvailable(const EngineModel& model, const AmbientCondition& ambient,
                                    const Options& options = {});
+/// `warm_start`: engine unknowns of a nearby point to start the first solve from (model
+/// unknown_count() entries); absent = from the design point.
 PowerAvailable SolvePowerAvailable(const EngineModel& model, const AmbientCondition& ambient,
-                                   const RatingLimits& limits, const Options& options = {});
+                                   const RatingLimits& limits, const Options& options = {},
+                                   const std::optional<std::vector<double>>& warm_start = std::nullopt);
 
 }  // namespace hector::engine
