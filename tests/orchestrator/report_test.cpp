@@ -306,6 +306,37 @@ TEST(MissionReport, PerformancePlotsAreWrittenWithGnuplot) {
   std::filesystem::remove_all(dir);
 }
 
+// The hover-ceiling plot: one block per ISA deviation with every mass, the +-5 % bars, NaN where a
+// ceiling has no value (too heavy to hover at sea level), and the image written by gnuplot.
+TEST(MissionReport, HoverCeilingPlotHasOneBlockPerIsaDeviation) {
+  std::vector<HoverCeiling> ceilings;
+  for (double d : {0.0, 20.0}) {
+    for (double m : {2000.0, 2500.0}) {
+      HoverCeiling c;
+      c.request.gross_mass_kg = m;
+      c.request.isa_dev_K = d;
+      if (!(d == 20.0 && m == 2500.0)) {
+        c.oge.altitude_m = 5000.0 - m - 30 * d;
+        c.ige.altitude_m = *c.oge.altitude_m + 700.0;
+        c.oge_power_minus5.altitude_m = *c.oge.altitude_m + 400.0;
+        c.oge_power_plus5.altitude_m = *c.oge.altitude_m - 400.0;
+      }
+      ceilings.push_back(c);
+    }
+  }
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("hector-ceiling-plot-" + std::to_string(::getpid()));
+  const auto image = WriteCeilingPlot(ceilings, dir);
+  EXPECT_GT(std::filesystem::file_size(image), 0u) << image;
+  std::ifstream in(dir / "hover_ceiling.dat");
+  std::stringstream text;
+  text << in.rdbuf();
+  const auto s = text.str();
+  EXPECT_NE(s.find("# ISA +0 K\n2000 3000 3400 2600 3700\n2500 2500 2900 2100 3200\n"), std::string::npos) << s;
+  EXPECT_NE(s.find("# ISA +20 K\n2000 2400 2800 2000 3100\n2500 NaN NaN NaN NaN\n"), std::string::npos) << s;
+  std::filesystem::remove_all(dir);
+}
+
 // The published comparison (methodology §6) printed under the summary: labelled, only the
 // published quantities, relative differences for totals and absolute ones for percentages.
 TEST(MissionReport, ComparisonTableIsLabelledAndListsOnlyPublishedQuantities) {

@@ -62,6 +62,13 @@ std::vector<std::filesystem::path> WritePerformancePlots(const std::vector<Perfo
                                                          const std::filesystem::path& dir,
                                                          const PlotOptions& options = {});
 
+/// Writes hover_ceiling.<format> into `dir`: the OGE and IGE hover ceilings versus gross mass, one
+/// pair of lines per ISA deviation, the OGE ceiling with bars from its +-5 % hover-power
+/// sensitivity; ceilings without a value are left out. Returns the image path.
+std::filesystem::path WriteCeilingPlot(const std::vector<HoverCeiling>& ceilings,
+                                       const std::filesystem::path& dir,
+                                       const PlotOptions& options = {});
+
 /// The text summary: mission totals (the paper's table 2: time, range, fuel, CO2, H2O, NOx per
 /// calibration), mean quantities and FOCA comparison (table 3: P_mean, Wf_mean, EI_NOx at P_mean,
 /// simplified estimates and relative errors), fuel iterations, infeasibility, services.
