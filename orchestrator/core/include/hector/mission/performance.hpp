@@ -83,7 +83,10 @@ struct HoverCeilingRequest {
   double gross_mass_kg = 0.0;
   double isa_dev_K = 0.0;
   double ige_skid_height_m = 1.0;  // the aircraft document's hover_ige_skid_height_m
-  double max_altitude_m = 8000.0;  // search bound
+  /// Search bound: about the Bo 105's 20,000 ft operating limit (public specifications,
+  /// unverified); the engine model's maps run out near 7000 m ISA (its solve stops converging
+  /// there below any limit, reported as such).
+  double max_altitude_m = 6000.0;
   double grid_step_m = 500.0;      // the first pass: every grid altitude in one batch
   double tolerance_m = 1.0;
   int max_evaluations = 40;
