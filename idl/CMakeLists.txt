@@ -29,6 +29,7 @@ set(HECTOR_PROTO_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/hector/proto/aircraft.proto
   ${CMAKE_CURRENT_SOURCE_DIR}/hector/proto/engine.proto
   ${CMAKE_CURRENT_SOURCE_DIR}/hector/proto/combustor.proto
+  ${CMAKE_CURRENT_SOURCE_DIR}/hector/proto/study.proto
   ${CMAKE_CURRENT_SOURCE_DIR}/hector/proto/bundle.proto
   ${CMAKE_CURRENT_SOURCE_DIR}/hector/proto/result.proto)
 add_library(hector_proto STATIC)

@@ -23,7 +23,7 @@ void AddTrimCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<
 void AddEngineCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
 void AddNodeCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
 void AddRunCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
-void AddPerformanceCommand(CLI::App& app, std::function<int()>& run);
+void AddPerformanceCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
 void AddTopicCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
 
 }  // namespace hector::cli

@@ -25,7 +25,7 @@ int Main(int argc, char** argv) {
   cli::AddNodeCommand(app, flags, run);
   cli::AddTopicCommand(app, flags, run);
   cli::AddRunCommand(app, flags, run);
-  cli::AddPerformanceCommand(app, run);
+  cli::AddPerformanceCommand(app, flags, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

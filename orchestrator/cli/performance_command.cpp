@@ -1,12 +1,16 @@
-// `hector performance` (issue 14, first part): level-flight performance curves of an aircraft —
+// `hector performance` (issue 14): performance charts of an aircraft as a study — level-flight
 // power, power per engine, fuel flow and specific air range versus true airspeed for every
-// (gross mass, altitude), the best-endurance speed Vbe and the best-range speed Vbr refined by a
-// 1-D search on the real trim + engine evaluation, and the hover fuel flow out of ground effect.
-// The engine is the aircraft document's powerplant.engine. Runs the models in this process
-// (`--in-process`, no DDS participant) through the same ports and the same coupling as the
-// mission loop (mission::EvaluatePerformanceCurve). Not built yet: maximum level speed, rate of
-// climb and hover ceilings (they need the engine's power available through the engine port) and
-// the run as an orchestrator study over the services.
+// (gross mass, altitude), Vbe and Vbr refined by a 1-D search, the maximum level speed and the
+// maximum rate of climb at maximum continuous power, the hover fuel flow OGE, and hover ceilings
+// OGE and IGE (take-off power, ±5 % hover-power sensitivities) for every (gross mass, ceiling ISA
+// deviation). `--study FILE` runs a hector.doc.PerformanceStudy document; the flags build the same
+// document in memory. The study is bundled with the aircraft and engine documents and runs where
+// missions run: submitted to hector-orchestrator (--services auto|private|existing, as `hector
+// run`), or with --in-process here on the same code (orchestrator/job/study_job) with no DDS
+// participant. Both paths write the JSON, CSV and plots below from the returned PerformanceStudy.
+#include <google/protobuf/text_format.h>
+
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -16,33 +20,41 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "hector/common/build_info.hpp"
-#include "hector/common/units.hpp"
-#include "hector/config/document.hpp"
-#include "hector/engine/engine_loader.hpp"
+#include "hector/common/identity.hpp"
 #include "hector/mission/performance.hpp"
 #include "hector/mission/report.hpp"
-#include "hector/proto/aircraft.pb.h"
-#include "hector/trim/aircraft_loader.hpp"
+#include "hector/proto/study.pb.h"
 #include "mission_job.hpp"
+#include "orchestrator_session.hpp"
+#include "study_job.hpp"
 
 namespace hector::cli {
 
 namespace {
 
 struct PerformanceArgs {
+  std::string study;
   std::string aircraft;
   std::vector<double> gross_kg;
   std::vector<double> altitude_m = {0.0};
   double isa_dev_K = 0.0;
   std::string speed_kt = "10:5:130";
+  std::vector<double> ceiling_isa_dev_K = {0.0};
   std::string json_path;
   std::string csv_path;
   std::string plots_dir;
   bool in_process = false;
+  std::string services = "auto";
+  int replicas = 1;
+  double timeout_s = 600.0;
+  bool quiet = false;
 };
 
-bool ParseRange(const std::string& s, std::vector<double>& out, std::string& error) {
+const std::vector<std::string> kRoles = {"trim", "engine", "orchestrator"};
+
+void Progress(bool quiet, const std::string& text) { ProgressLine("hector performance", quiet, text); }
+
+bool ParseRange(const std::string& s, doc::SpeedGrid& grid, std::string& error) {
   double lo = 0, step = 0, hi = 0;
   char c1 = 0, c2 = 0;
   std::istringstream in(s);
@@ -54,20 +66,38 @@ bool ParseRange(const std::string& s, std::vector<double>& out, std::string& err
     error = "--speed-kt '" + s + "': 0 < MIN <= MAX, STEP > 0, at most 1000 points";
     return false;
   }
-  for (double v = lo; v <= hi + 1e-9 * hi; v += step) out.push_back(v);
+  grid.set_min_kt(lo);
+  grid.set_step_kt(step);
+  grid.set_max_kt(hi);
   return true;
 }
 
-std::string EnginePathOf(const std::string& aircraft_path, std::string& error) {
-  auto doc = config::LoadDocument(aircraft_path);
-  const auto* a = dynamic_cast<const doc::Aircraft*>(doc.message.get());
-  if (a == nullptr || a->powerplant().engine().empty()) {
-    error = aircraft_path + ": field powerplant.engine violates: a performance study needs the engine document";
-    return "";
-  }
-  return (std::filesystem::path(aircraft_path).parent_path() / a->powerplant().engine())
-      .lexically_normal()
-      .string();
+/// The hector.doc.PerformanceStudy the flags describe, as document text (validated like a file).
+std::string StudyTextFromFlags(const PerformanceArgs& args, const doc::SpeedGrid& grid) {
+  doc::PerformanceStudy s;
+  auto* h = s.mutable_header();
+  h->set_kind(job::kPerformanceStudyKind);
+  h->set_name("command-line");
+  h->set_version(1);
+  h->add_provenance()->set_source("hector performance flags");
+  s.set_aircraft(args.aircraft);
+  for (double m : args.gross_kg) s.add_gross_masses_kg(m);
+  for (double a : args.altitude_m) s.add_altitudes_m(a);
+  s.set_isa_dev_k(args.isa_dev_K);
+  *s.mutable_speeds() = grid;
+  for (double d : args.ceiling_isa_dev_K) s.add_ceiling_isa_devs_k(d);
+  std::string text;
+  google::protobuf::TextFormat::PrintToString(s, &text);
+  return "# proto-message: hector.doc.PerformanceStudy\n" + text;
+}
+
+template <typename T>
+void Optional(nlohmann::ordered_json& j, const char* key, const std::optional<T>& v) {
+  if (v) j[key] = *v;
+}
+
+void Reason(nlohmann::ordered_json& j, const char* key, const std::string& v) {
+  if (!v.empty()) j[key] = v;
 }
 
 nlohmann::ordered_json CurveJson(const mission::PerformanceCurve& c) {
@@ -84,114 +114,140 @@ nlohmann::ordered_json CurveJson(const mission::PerformanceCurve& c) {
                                 {"specific_range_km_per_kg", p.specific_range_km_per_kg},
                                 {"feasible", p.feasible},
                                 {"flags", p.flags}};
-    if (!p.reason.empty()) q["reason"] = p.reason;
+    Reason(q, "reason", p.reason);
     j["points"].push_back(q);
   }
   if (c.vbe) {
     j["vbe_kt"] = c.vbe->airspeed_kt;
     j["min_fuel_flow_kg_per_h"] = c.vbe->value;
+    if (c.vbe->at_grid_edge) j["vbe_at_grid_edge"] = true;
   }
   if (c.vbr) {
     j["vbr_kt"] = c.vbr->airspeed_kt;
     j["max_specific_range_km_per_kg"] = c.vbr->value;
+    if (c.vbr->at_grid_edge) j["vbr_at_grid_edge"] = true;
   }
-  if (c.hover_fuel_flow_kg_per_h) j["hover_fuel_flow_kg_per_h"] = *c.hover_fuel_flow_kg_per_h;
+  Optional(j, "max_speed_kt", c.max_speed_kt);
+  Reason(j, "max_speed_limited_by", c.max_speed_limited_by);
+  Reason(j, "max_speed_reason", c.max_speed_reason);
+  Optional(j, "hover_fuel_flow_kg_per_h", c.hover_fuel_flow_kg_per_h);
+  Reason(j, "hover_reason", c.hover_reason);
+  Optional(j, "max_rate_of_climb_m_per_s", c.max_rate_of_climb_m_per_s);
+  Reason(j, "rate_of_climb_reason", c.rate_of_climb_reason);
+  if (c.mcp_at_vbe && c.mcp_at_vbe->ok) {
+    j["mcp_at_vbe_kW"] = c.mcp_at_vbe->total_W / 1e3;
+    j["mcp_at_vbe_limited_by"] = c.mcp_at_vbe->limited_by;
+  }
   return j;
 }
 
-int Run(const PerformanceArgs& args) {
-  if (!args.in_process) {
-    std::fprintf(stderr,
-                 "hector performance: only --in-process is built so far (the study through the "
-                 "orchestrator and the services is issue 14's next part)\n");
-    return kExitUsage;
-  }
-  std::vector<double> speeds;
-  std::string error;
-  if (!ParseRange(args.speed_kt, speeds, error)) {
-    std::fprintf(stderr, "hector performance: %s\n", error.c_str());
-    return kExitUsage;
-  }
-  auto loaded = trim::LoadAircraftModel(args.aircraft);
-  for (const auto& d : loaded.diagnostics) std::fprintf(stderr, "%s\n", d.ToString().c_str());
-  if (!loaded.aircraft) return kExitInvalid;
-  const std::string engine_path = EnginePathOf(args.aircraft, error);
-  if (engine_path.empty()) {
-    std::fprintf(stderr, "hector performance: %s\n", error.c_str());
-    return kExitInvalid;
-  }
-  auto engine = engine::LoadEngineModel(engine_path);
-  for (const auto& d : engine.diagnostics) std::fprintf(stderr, "%s\n", d.ToString().c_str());
-  if (!engine.engine) return kExitInvalid;
-  std::vector<double> masses = args.gross_kg;
-  if (masses.empty()) masses.push_back(loaded.aircraft->operating_mass_kg);
-  for (double m : masses) {
-    if (!(m > 0.0)) {
-      std::fprintf(stderr, "hector performance: --gross-kg %g must be > 0\n", m);
-      return kExitUsage;
-    }
-  }
-  const auto aircraft = std::make_shared<const trim::AircraftModel>(*loaded.aircraft);
-  v1::ModelRef aref;
-  aref.kind("aircraft");
-  aref.name(args.aircraft);
-  auto trim_port = job::MakeInProcessTrimPort(aircraft, aref);
-  v1::ModelRef eref;
-  eref.kind("engine");
-  eref.name(engine.engine->definition.name);
-  auto engine_port =
-      job::MakeInProcessEnginePort(std::make_shared<const engine::EngineModel>(*engine.engine), eref);
+nlohmann::ordered_json CeilingJson(const mission::HoverCeiling& c) {
+  nlohmann::ordered_json j;
+  j["gross_kg"] = c.request.gross_mass_kg;
+  j["isa_dev_K"] = c.request.isa_dev_K;
+  Optional(j, "hover_ceiling_oge_m", c.oge.altitude_m);
+  Optional(j, "hover_ceiling_ige_m", c.ige.altitude_m);
+  j["limited_by"] = c.limited_by;
+  j["ige_skid_height_m"] = c.request.ige_skid_height_m;
+  Reason(j, "ige_limited_by", c.ige.limited_by);
+  Reason(j, "oge_reason", c.oge.reason);
+  Reason(j, "ige_reason", c.ige.reason);
+  // Sensitivity to the hover power required scaled by 0.95 and 1.05.
+  Optional(j, "hover_ceiling_oge_power_minus5_m", c.oge_power_minus5.altitude_m);
+  Optional(j, "hover_ceiling_oge_power_plus5_m", c.oge_power_plus5.altitude_m);
+  Optional(j, "hover_ceiling_ige_power_minus5_m", c.ige_power_minus5.altitude_m);
+  Optional(j, "hover_ceiling_ige_power_plus5_m", c.ige_power_plus5.altitude_m);
+  Reason(j, "oge_power_minus5_reason", c.oge_power_minus5.reason);
+  Reason(j, "oge_power_plus5_reason", c.oge_power_plus5.reason);
+  Reason(j, "ige_power_minus5_reason", c.ige_power_minus5.reason);
+  Reason(j, "ige_power_plus5_reason", c.ige_power_plus5.reason);
+  return j;
+}
 
+std::string Cell(bool has, double v, int prec) {
+  char text[32];
+  if (has) std::snprintf(text, sizeof text, "%.*f", prec, v);
+  return has ? text : "-";
+}
+
+int Output(const PerformanceArgs& args, const job::LoadedStudy& loaded, const job::StudyResult& result) {
+  const auto& study = *result.performance;
   nlohmann::ordered_json out;
   out["curves"] = nlohmann::ordered_json::array();
-  std::vector<mission::PerformanceCurve> curves;
   std::ostringstream csv;
+  csv.precision(17);
   csv << "gross_kg,altitude_m,isa_dev_K,airspeed_kt,total_power_kW,engine_power_hp,fuel_flow_kg_per_h,"
          "specific_range_km_per_kg,feasible,flags\n";
-  std::printf("%8s %8s %8s %9s %8s %9s %11s %9s\n", "kg", "alt_m", "Vbe_kt", "Wf_min", "Vbr_kt",
-              "SR_max", "hover_kg/h", "points");
-  for (double h : args.altitude_m) {
-    for (double m : masses) {
-      mission::PerformanceCurveRequest r;
-      r.gross_mass_kg = m;
-      r.altitude_m = h;
-      r.isa_dev_K = args.isa_dev_K;
-      r.speeds_kt = speeds;
-      const auto c = mission::EvaluatePerformanceCurve(*trim_port, *engine_port,
-                                                       aircraft->power.engine_count, r);
-      out["curves"].push_back(CurveJson(c));
-      curves.push_back(c);
-      for (const auto& p : c.points) {
-        csv << m << "," << h << "," << args.isa_dev_K << "," << p.airspeed_kt << "," << p.total_power_kW
-            << "," << p.engine_power_hp << "," << p.fuel_flow_kg_per_h << "," << p.specific_range_km_per_kg
-            << "," << (p.feasible ? 1 : 0) << "," << p.flags << "\n";
-      }
-      int feasible = 0;
-      for (const auto& p : c.points) feasible += p.feasible ? 1 : 0;
-      auto cell = [](bool has, double v, int prec) {
-        char text[32];
-        if (has) std::snprintf(text, sizeof text, "%.*f", prec, v);
-        return std::string(has ? text : "-");
-      };
-      std::printf("%8.0f %8.0f %8s %9s %8s %9s %11s %4d/%zu\n", m, h,
-                  cell(c.vbe.has_value(), c.vbe ? c.vbe->airspeed_kt : 0.0, 2).c_str(),
-                  cell(c.vbe.has_value(), c.vbe ? c.vbe->value : 0.0, 2).c_str(),
-                  cell(c.vbr.has_value(), c.vbr ? c.vbr->airspeed_kt : 0.0, 2).c_str(),
-                  cell(c.vbr.has_value(), c.vbr ? c.vbr->value : 0.0, 4).c_str(),
-                  cell(c.hover_fuel_flow_kg_per_h.has_value(), c.hover_fuel_flow_kg_per_h.value_or(0.0), 2).c_str(),
-                  feasible, c.points.size());
-      if (c.vbe && c.vbe->at_grid_edge) {
-        std::fprintf(stderr, "hector performance: %g kg, %g m: Vbe at the edge of the feasible grid\n", m, h);
-      }
-      if (c.vbr && c.vbr->at_grid_edge) {
-        std::fprintf(stderr, "hector performance: %g kg, %g m: Vbr at the edge of the feasible grid\n", m, h);
-      }
+  std::printf("%8s %8s %8s %9s %8s %9s %8s %-12s %7s %11s %9s\n", "kg", "alt_m", "Vbe_kt", "Wf_min",
+              "Vbr_kt", "SR_max", "Vmax_kt", "Vmax_by", "RoC_m/s", "hover_kg/h", "points");
+  for (const auto& c : study.curves) {
+    out["curves"].push_back(CurveJson(c));
+    int feasible = 0;
+    for (const auto& p : c.points) {
+      feasible += p.feasible ? 1 : 0;
+      csv << c.request.gross_mass_kg << "," << c.request.altitude_m << "," << c.request.isa_dev_K << ","
+          << p.airspeed_kt << "," << p.total_power_kW << "," << p.engine_power_hp << ","
+          << p.fuel_flow_kg_per_h << "," << p.specific_range_km_per_kg << "," << (p.feasible ? 1 : 0)
+          << "," << p.flags << "\n";
+    }
+    std::printf("%8.0f %8.0f %8s %9s %8s %9s %8s %-12s %7s %11s %4d/%zu\n", c.request.gross_mass_kg,
+                c.request.altitude_m, Cell(c.vbe.has_value(), c.vbe ? c.vbe->airspeed_kt : 0.0, 2).c_str(),
+                Cell(c.vbe.has_value(), c.vbe ? c.vbe->value : 0.0, 2).c_str(),
+                Cell(c.vbr.has_value(), c.vbr ? c.vbr->airspeed_kt : 0.0, 2).c_str(),
+                Cell(c.vbr.has_value(), c.vbr ? c.vbr->value : 0.0, 4).c_str(),
+                Cell(c.max_speed_kt.has_value(), c.max_speed_kt.value_or(0.0), 1).c_str(),
+                c.max_speed_limited_by.empty() ? "-" : c.max_speed_limited_by.c_str(),
+                Cell(c.max_rate_of_climb_m_per_s.has_value(), c.max_rate_of_climb_m_per_s.value_or(0.0), 2).c_str(),
+                Cell(c.hover_fuel_flow_kg_per_h.has_value(), c.hover_fuel_flow_kg_per_h.value_or(0.0), 2).c_str(),
+                feasible, c.points.size());
+    if (c.vbe && c.vbe->at_grid_edge) {
+      std::fprintf(stderr, "hector performance: %g kg, %g m: Vbe at the edge of the feasible grid\n",
+                   c.request.gross_mass_kg, c.request.altitude_m);
+    }
+    if (c.vbr && c.vbr->at_grid_edge) {
+      std::fprintf(stderr, "hector performance: %g kg, %g m: Vbr at the edge of the feasible grid\n",
+                   c.request.gross_mass_kg, c.request.altitude_m);
     }
   }
-  out["provenance"] = {{"hector_version", std::string(Version())},
-                       {"aircraft", args.aircraft},
-                       {"engine", engine_path},
-                       {"services", "in-process"}};
+  out["ceilings"] = nlohmann::ordered_json::array();
+  if (!study.ceilings.empty()) {
+    std::printf("\n%8s %8s %10s %10s %-14s %17s\n", "kg", "ISA+K", "OGE_m", "IGE_m", "limited_by",
+                "OGE_m at -5/+5 %");
+  }
+  for (const auto& c : study.ceilings) {
+    out["ceilings"].push_back(CeilingJson(c));
+    std::printf("%8.0f %8.0f %10s %10s %-14s %8s/%s\n", c.request.gross_mass_kg, c.request.isa_dev_K,
+                Cell(c.oge.altitude_m.has_value(), c.oge.altitude_m.value_or(0.0), 0).c_str(),
+                Cell(c.ige.altitude_m.has_value(), c.ige.altitude_m.value_or(0.0), 0).c_str(),
+                c.limited_by.empty() ? "-" : c.limited_by.c_str(),
+                Cell(c.oge_power_minus5.altitude_m.has_value(), c.oge_power_minus5.altitude_m.value_or(0.0), 0).c_str(),
+                Cell(c.oge_power_plus5.altitude_m.has_value(), c.oge_power_plus5.altitude_m.value_or(0.0), 0).c_str());
+  }
+  const auto& prov = result.provenance;
+  nlohmann::ordered_json p;
+  p["hector_version"] = prov.strings.count("hector_version") ? prov.strings.at("hector_version") : "";
+  p["aircraft"] = loaded.aircraft_ref.name();
+  p["engine"] = loaded.engine_ref.name();
+  p["services"] = prov.strings.count("services") ? prov.strings.at("services") : "";
+  p["study"] = result.name;
+  p["study_kind"] = result.kind;
+  p["models"] = prov.models;
+  for (const auto& [k, v] : prov.strings) {
+    if (!p.contains(k)) p[k] = v;
+  }
+  for (const auto& [k, v] : prov.numbers) p[k] = v;
+  p["wall_time_s"] = prov.wall_time_s;
+  p["trim_points"] = prov.trim_counters.points;
+  p["trim_requests"] = prov.trim_counters.requests;
+  p["engine_points"] = prov.engine_counters.points;
+  p["engine_requests"] = prov.engine_counters.requests;
+  p["max_trim_requests_in_flight"] = prov.trim_counters.max_in_flight;
+  p["service_records"] = nlohmann::ordered_json::array();
+  for (const auto& s : prov.services) {
+    p["service_records"].push_back(
+        {{"service", s.service}, {"instance_id", s.instance_id}, {"requests", s.requests}, {"points", s.points}});
+  }
+  out["provenance"] = p;
   if (!args.json_path.empty()) {
     std::ofstream f(args.json_path);
     if (!(f << out.dump(2) << "\n")) {
@@ -207,38 +263,119 @@ int Run(const PerformanceArgs& args) {
     }
   }
   if (!args.plots_dir.empty()) {
-    try {
-      for (const auto& p : mission::WritePerformancePlots(curves, args.plots_dir)) {
-        std::fprintf(stderr, "hector performance: wrote %s\n", p.string().c_str());
-      }
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "hector performance: %s\n", e.what());
-      return kExitInvalid;
+    for (const auto& path : mission::WritePerformancePlots(study.curves, args.plots_dir)) {
+      std::fprintf(stderr, "hector performance: wrote %s\n", path.string().c_str());
     }
   }
+  std::fflush(stdout);
   return kExitOk;
+}
+
+int Run(const PerformanceArgs& args, const dds::CommonFlags& flags) {
+  const std::string run_id = RandomUuid();
+  doc::MissionBundle bundle;
+  try {
+    if (!args.study.empty()) {
+      bundle = job::BuildStudyBundleFromFile(args.study, run_id);
+    } else {
+      if (args.aircraft.empty()) {
+        std::fprintf(stderr, "hector performance: --aircraft FILE or --study FILE is required\n");
+        return kExitUsage;
+      }
+      doc::SpeedGrid grid;
+      std::string error;
+      if (!ParseRange(args.speed_kt, grid, error)) {
+        std::fprintf(stderr, "hector performance: %s\n", error.c_str());
+        return kExitUsage;
+      }
+      bundle = job::BuildStudyBundle("<flags>", StudyTextFromFlags(args, grid), run_id);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hector performance: %s\n", e.what());
+    return kExitInvalid;
+  }
+  const auto loaded = job::LoadStudy(bundle);
+  const auto started = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  };
+  job::StudyResult result;
+  if (args.in_process) {
+    auto trim = job::MakeInProcessTrimPort(loaded.aircraft, loaded.aircraft_ref);
+    auto engine = job::MakeInProcessEnginePort(loaded.engine, loaded.engine_ref);
+    result = job::RunStudy(loaded, {trim.get(), engine.get(), nullptr}, [&](int done, int total) {
+      Progress(args.quiet,
+               job::DescribeStudyProgress(loaded, done, total, trim->counters().points, elapsed()));
+    });
+    result.provenance.strings["services"] = "in-process";
+    result.provenance.strings["run_id"] = run_id;
+    result.provenance.services.push_back(
+        {"trim", "in-process", trim->counters().requests, trim->counters().points});
+    result.provenance.services.push_back(
+        {"engine", "in-process", engine->counters().requests, engine->counters().points});
+  } else {
+    auto session = OpenServices(args.services, args.replicas, flags, run_id, kRoles,
+                                [&args](const std::string& t) { Progress(args.quiet, t); });
+    result = job::ParseStudyResult(SubmitAndFetch(
+        *session.participant, bundle, args.timeout_s,
+        [&args](const std::string& t) { Progress(args.quiet, t); }));
+    result.provenance.strings["namespace"] = session.use.namespace_name;
+    const int killed = session.Close();
+    if (killed > 0) std::fprintf(stderr, "hector performance: %d service(s) needed SIGKILL\n", killed);
+  }
+  result.provenance.numbers["client_wall_time_s"] = elapsed();
+  if (!args.quiet && StderrIsTerminal()) std::fputs("\n", stderr);
+  if (!result.performance) {
+    std::fprintf(stderr, "hector performance: the result is a %s, not a performance study\n",
+                 result.kind.c_str());
+    return kExitInvalid;
+  }
+  return Output(args, loaded, result);
 }
 
 }  // namespace
 
-void AddPerformanceCommand(CLI::App& app, std::function<int()>& run) {
+void AddPerformanceCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run) {
   auto args = std::make_shared<PerformanceArgs>();
   auto* cmd = app.add_subcommand(
-      "performance", "level-flight fuel flow, specific range, Vbe and Vbr versus airspeed");
-  cmd->add_option("--aircraft", args->aircraft, "aircraft document (its powerplant.engine is used)")
-      ->required();
-  cmd->add_option("--gross-kg", args->gross_kg, "gross masses, kg (list; default operating mass)")
-      ->delimiter(',');
-  cmd->add_option("--altitude-m", args->altitude_m, "geometric altitudes above MSL, m (list)")
-      ->delimiter(',')
-      ->capture_default_str();
-  cmd->add_option("--isa-dev-K", args->isa_dev_K, "ISA temperature deviation, K")->capture_default_str();
-  cmd->add_option("--speed-kt", args->speed_kt, "true-airspeed grid MIN:STEP:MAX, kt")->capture_default_str();
-  cmd->add_option("--json", args->json_path, "write the curves as JSON");
+      "performance",
+      "performance charts: fuel flow, specific range, Vbe, Vbr, maximum speed and climb versus "
+      "airspeed; hover ceilings");
+  auto* study = cmd->add_option("--study", args->study, "a hector.doc.PerformanceStudy document");
+  auto* aircraft =
+      cmd->add_option("--aircraft", args->aircraft, "aircraft document (its powerplant.engine is used)");
+  std::vector<CLI::Option*> defining = {aircraft};
+  defining.push_back(
+      cmd->add_option("--gross-kg", args->gross_kg, "gross masses, kg (list; default operating mass)")
+          ->delimiter(','));
+  defining.push_back(cmd->add_option("--altitude-m", args->altitude_m, "geometric altitudes above MSL, m (list)")
+                         ->delimiter(',')
+                         ->capture_default_str());
+  defining.push_back(
+      cmd->add_option("--isa-dev-K", args->isa_dev_K, "ISA temperature deviation of the curves, K")
+          ->capture_default_str());
+  defining.push_back(cmd->add_option("--speed-kt", args->speed_kt, "true-airspeed grid MIN:STEP:MAX, kt")
+                         ->capture_default_str());
+  defining.push_back(cmd->add_option("--ceiling-isa-dev-K", args->ceiling_isa_dev_K,
+                                     "ISA deviations of the hover ceilings, K (list)")
+                         ->delimiter(',')
+                         ->capture_default_str());
+  for (auto* o : defining) study->excludes(o);
+  cmd->add_option("--json", args->json_path, "write the curves and ceilings as JSON");
   cmd->add_option("--csv", args->csv_path, "write every grid point as CSV");
   cmd->add_option("--plots", args->plots_dir, "write fuel-flow and specific-range plots (gnuplot SVG) here");
   cmd->add_flag("--in-process", args->in_process, "run the models here (no DDS participant)");
-  cmd->callback([&run, args] { run = [args] { return Run(*args); }; });
+  cmd->add_option("--services", args->services,
+                  "auto (use a complete ready set, else start a private one) | private | existing")
+      ->check(CLI::IsMember({"auto", "private", "existing"}))
+      ->capture_default_str();
+  cmd->add_option("--replicas", args->replicas, "replicas of each service in a private set")
+      ->check(CLI::Range(1, 8))
+      ->capture_default_str();
+  cmd->add_option("--timeout", args->timeout_s, "seconds for the whole study through the services")
+      ->capture_default_str();
+  cmd->add_flag("--quiet", args->quiet, "no progress line on stderr");
+  cmd->callback([&run, &flags, args] { run = [&flags, args] { return Run(*args, flags); }; });
 }
 
 }  // namespace hector::cli

@@ -1,6 +1,7 @@
 // MissionResult <-> hector.doc.MissionResultMsg (idl/hector/proto/result.proto), field by field.
 #include "hector/proto/result.pb.h"
 #include "mission_job.hpp"
+#include "result_codec_detail.hpp"
 
 namespace hector::job {
 
@@ -320,6 +321,9 @@ void FromMsg(const doc::MissionResultMsg& m, mission::MissionResult* v) {
   FromMsg(m.provenance(), &v->provenance);
 }
 }  // namespace
+
+void detail::ProvenanceToMsg(const mission::Provenance& v, doc::ProvenanceMsg* m) { ToMsg(v, m); }
+void detail::ProvenanceFromMsg(const doc::ProvenanceMsg& m, mission::Provenance* v) { FromMsg(m, v); }
 
 std::string SerializeResult(const mission::MissionResult& result) {
   doc::MissionResultMsg m;

@@ -3,7 +3,9 @@
 // services (hector/v1/model/*), and the mission loop of orchestrator/core runs against DDS ports
 // (many requests in flight, spread over every live replica, re-sent on timeout). Progress goes
 // to hector/v1/mission/progress and per-segment records to hector/v1/mission/segment while it
-// runs; the result (protobuf, in chunks) is fetched with `results`.
+// runs; the result (protobuf, in chunks) is fetched with `results`. A bundle that carries a study
+// (issue 14: `hector performance`) runs the study instead (orchestrator/job/study_job), with its
+// tasks in flight together over the same DDS ports, progress on the same topic.
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -13,6 +15,7 @@
 #include "hector/dds/service_main.hpp"
 #include "hector/dds/topic_writer.hpp"
 #include "mission_job.hpp"
+#include "study_job.hpp"
 #include "orchestrator_msgsPubSubTypes.h"
 #include "run_registry.hpp"
 
@@ -45,6 +48,7 @@ class Executor {
     if (!bundle.ParseFromString(bytes)) {
       throw std::runtime_error("the submitted bundle is not a hector.doc.MissionBundle");
     }
+    if (job::IsStudyBundle(bundle)) return RunStudy(bundle, context, started);
     auto job = job::LoadJob(bundle);
     for (const auto& d : job.documents) holder_.Add(d.kind, d.name, d.text);
     ports::DdsPortOptions po;
@@ -117,6 +121,63 @@ class Executor {
   }
 
  private:
+  /// A study bundle: the study's tasks against DDS ports (concurrency tasks in flight, each a
+  /// chain of requests), progress as tasks done / total on the progress topic and the status.
+  std::string RunStudy(const doc::MissionBundle& bundle, orchestrator::RunContext& context,
+                       std::chrono::steady_clock::time_point started) {
+    auto study = job::LoadStudy(bundle);
+    for (const auto& d : study.documents) holder_.Add(d.kind, d.name, d.text);
+    ports::DdsPortOptions po;
+    po.run_id = context.run_id;
+    po.timeout = std::chrono::milliseconds(static_cast<long>(settings_.request_timeout_s * 1000));
+    ports::DdsTrimPort trim(participant_, study.aircraft_ref, study.aircraft->power.engine_count, po);
+    ports::DdsEnginePort engine(participant_, study.engine_ref, po);
+    const auto wait = std::chrono::milliseconds(static_cast<long>(settings_.replica_wait_s * 1000));
+    std::string missing;
+    if (!trim.client().WaitForReplicas(1, wait)) missing += " trim";
+    if (!engine.client().WaitForReplicas(1, wait)) missing += " engine";
+    if (study.needs_emissions) {
+      throw std::logic_error("study kind " + study.kind + ": the emissions port is not wired yet");
+    }
+    if (!missing.empty()) {
+      throw std::runtime_error("no ready replica of:" + missing + " in namespace '" +
+                               participant_.options().namespace_name + "' within " +
+                               std::to_string(static_cast<int>(settings_.replica_wait_s)) + " s");
+    }
+    v1::MissionProgress p;
+    p.orchestrator_instance(instance_);
+    p.run_id(context.run_id);
+    p.mission(study.kind + ":" + study.name);
+    p.segments_total(static_cast<std::uint32_t>(study.task_count));
+    p.state("running:study");
+    progress_.Write(p);
+    const auto begun = std::chrono::steady_clock::now();
+    auto on_progress = [&](int done, int total) {
+      p.segments_done(static_cast<std::uint32_t>(done));
+      p.segments_total(static_cast<std::uint32_t>(total));
+      progress_.Write(p);
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - begun).count();
+      context.set_progress(
+          job::DescribeStudyProgress(study, done, total, trim.counters().points, elapsed));
+    };
+    context.set_progress(job::DescribeStudyProgress(study, 0, study.task_count, 0, 0.0));
+    auto result = job::RunStudy(study, {&trim, &engine, nullptr}, on_progress, context.cancel);
+    auto& prov = result.provenance;
+    prov.strings["orchestrator"] = instance_;
+    prov.strings["run_id"] = context.run_id;
+    prov.strings["services"] = "dds";
+    for (auto& r : trim.records()) prov.services.push_back(r);
+    for (auto& r : engine.records()) prov.services.push_back(r);
+    prov.numbers["resent_requests"] =
+        static_cast<double>(trim.client().counters().resent + engine.client().counters().resent);
+    prov.numbers["orchestrator_wall_time_s"] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    p.state("done");
+    progress_.Write(p);
+    return job::SerializeStudyResult(result);
+  }
+
   dds::Participant& participant_;
   dds::ModelHolder& holder_;
   std::string instance_;

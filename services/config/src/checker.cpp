@@ -51,6 +51,26 @@ bool Checker::Check(bool ok, const std::string& field, double value, const std::
   return Check(ok, field, FormatValue(value), rule);
 }
 
+bool Checker::CheckElement(bool ok, const std::string& field, int index, double value,
+                           const std::string& rule) {
+  if (ok) return true;
+  SourceLocation where = fallback_;
+  const gp::FieldDescriptor* fd = descriptor_ ? descriptor_->FindFieldByName(field) : nullptr;
+  if (fd != nullptr && fd->is_repeated() && tree_ != nullptr) {
+    // A list `[a, b]` records one location, the field's: use it for every element.
+    for (int i : {index, 0}) {
+      auto loc = tree_->GetLocation(fd, i);
+      if (loc.line >= 0) {
+        where = {file_, loc.line + 1, loc.column + 1};
+        break;
+      }
+    }
+  }
+  out_->push_back({Diagnostic::Severity::kError, where, PathOf(field, index),
+                   "value " + FormatValue(value) + " violates: " + rule});
+  return false;
+}
+
 void Checker::Warn(bool ok, const std::string& field, const std::string& message) {
   if (ok) return;
   out_->push_back({Diagnostic::Severity::kWarning, LocationOf(field), PathOf(field), message});

@@ -13,6 +13,8 @@
 #include "hector/proto/aircraft.pb.h"
 #include "hector/proto/document.pb.h"
 #include "hector/proto/mission.pb.h"
+#include "hector/proto/study.pb.h"
+#include "study_validators.hpp"
 #include "hector/common/units.hpp"
 
 namespace hector::config {
@@ -577,6 +579,8 @@ const std::map<std::string, DocumentType>& DocumentTypes() {
        {"mission", doc::Mission::descriptor(), ValidateMission}},
       {doc::Aircraft::descriptor()->full_name(),
        {"aircraft", doc::Aircraft::descriptor(), ValidateAircraft}},
+      {doc::PerformanceStudy::descriptor()->full_name(),
+       {"performance-study", doc::PerformanceStudy::descriptor(), ValidatePerformanceStudy}},
   };
   return kTypes;
 }

@@ -20,6 +20,10 @@ class Checker {
   /// Adds an error "value <value> violates: <rule>" at `field` unless `ok`.
   bool Check(bool ok, const std::string& field, const std::string& value, const std::string& rule);
   bool Check(bool ok, const std::string& field, double value, const std::string& rule);
+  /// The same for element `index` of a repeated scalar field (path `field[index]`, at the
+  /// element's position, or the field's first one when the list is written `[a, b, ...]`).
+  bool CheckElement(bool ok, const std::string& field, int index, double value,
+                    const std::string& rule);
   /// Adds a warning at `field` unless `ok`.
   void Warn(bool ok, const std::string& field, const std::string& message);
   /// Checks `lo <= value <= hi` (inclusive, with a rule text naming the bounds).

@@ -1,0 +1,322 @@
+#include "study_job.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "hector/common/build_info.hpp"
+#include "hector/common/sha256.hpp"
+#include "hector/config/document.hpp"
+#include "hector/engine/engine_loader.hpp"
+#include "hector/mission/study_loader.hpp"
+#include "hector/proto/aircraft.pb.h"
+#include "hector/trim/aircraft_loader.hpp"
+
+namespace hector::job {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string Join(const config::Diagnostics& diagnostics) {
+  std::string out;
+  for (const auto& d : diagnostics) {
+    if (d.severity != config::Diagnostic::Severity::kError) continue;
+    out += (out.empty() ? "" : "\n") + d.ToString();
+  }
+  return out;
+}
+
+[[noreturn]] void Fail(const std::string& what, const config::Diagnostics& diagnostics) {
+  throw std::runtime_error(what + (diagnostics.empty() ? "" : ":\n" + Join(diagnostics)));
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot be read");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+v1::ModelRef Ref(const std::string& kind, const std::string& name, const std::string& sha) {
+  v1::ModelRef r;
+  r.kind(kind);
+  r.name(name);
+  r.sha256(sha);
+  return r;
+}
+
+void CheckHash(const doc::BundledDocument& d) {
+  if (Sha256Hex(d.text()) != d.sha256()) {
+    throw std::runtime_error("bundle document " + d.kind() + " '" + d.name() +
+                             "': its text does not match sha256 " + d.sha256());
+  }
+}
+
+/// A double field of `message` by name, when the schema has it (fields being added to the
+/// aircraft document: read them once they exist, without depending on them at compile time).
+std::optional<double> DoubleFieldIfPresent(const google::protobuf::Message& message,
+                                           const char* name) {
+  const auto* f = message.GetDescriptor()->FindFieldByName(name);
+  if (f == nullptr || f->is_repeated() ||
+      f->cpp_type() != google::protobuf::FieldDescriptor::CPPTYPE_DOUBLE) {
+    return std::nullopt;
+  }
+  return message.GetReflection()->GetDouble(message, f);
+}
+
+// ------------------------------------------------------------------------ performance study
+std::string PerformanceAircraft(const std::string& name, const std::string& text) {
+  auto loaded = mission::ParsePerformanceStudy(name, text);
+  if (!loaded.study) Fail("study " + name + " does not load", loaded.diagnostics);
+  return loaded.study->aircraft_path;
+}
+
+void LoadPerformance(const std::string& name, const std::string& text, const doc::Aircraft& adoc,
+                     LoadedStudy& study) {
+  auto loaded = mission::ParsePerformanceStudy(name, text);
+  if (!loaded.study) Fail("study " + name + " does not load", loaded.diagnostics);
+  const auto& d = *loaded.study;
+  study.name = d.name;
+  auto& r = study.performance;
+  r.gross_masses_kg = d.gross_masses_kg;
+  if (r.gross_masses_kg.empty()) r.gross_masses_kg = {study.aircraft->operating_mass_kg};
+  r.altitudes_m = d.altitudes_m;
+  r.isa_dev_K = d.isa_dev_K;
+  r.speeds_kt = d.speeds_kt;
+  r.ceiling_isa_devs_K = d.ceiling_isa_devs_K;
+  r.engine_count = study.aircraft->power.engine_count;
+  r.transmission_takeoff_per_engine_W = study.aircraft->power.power_available_per_engine_W;
+  if (adoc.has_power_budget()) {
+    if (auto mcp = DoubleFieldIfPresent(adoc.power_budget(), "max_continuous_power_per_engine_kw")) {
+      r.transmission_mcp_per_engine_W = *mcp * 1e3;
+    }
+  }
+  if (auto skid = DoubleFieldIfPresent(adoc, "hover_ige_skid_height_m"); skid && *skid > 0.0) {
+    r.ige_skid_height_m = *skid;
+  }
+  r.concurrency = d.concurrency;
+  study.task_count =
+      static_cast<int>(r.gross_masses_kg.size() * (r.altitudes_m.size() + r.ceiling_isa_devs_K.size()));
+}
+
+void RunPerformance(const LoadedStudy& study, const mission::MissionPorts& ports,
+                    const StudyProgressFn& progress, StudyResult& result) {
+  result.performance =
+      mission::RunPerformanceStudy(*ports.trim, *ports.engine, study.performance, progress);
+}
+
+/// The study kinds: header kind, document type, whether the emissions model is needed, the
+/// aircraft the document names (validating it), its loader and its run.
+struct StudyKind {
+  const char* kind;
+  const char* document_type;
+  bool needs_emissions;
+  std::string (*aircraft_of)(const std::string& name, const std::string& text);
+  void (*load)(const std::string& name, const std::string& text, const doc::Aircraft& aircraft,
+               LoadedStudy& study);
+  void (*run)(const LoadedStudy& study, const mission::MissionPorts& ports,
+              const StudyProgressFn& progress, StudyResult& result);
+};
+
+const std::vector<StudyKind>& StudyKinds() {
+  static const std::vector<StudyKind> kKinds = {
+      {kPerformanceStudyKind, "hector.doc.PerformanceStudy", false, PerformanceAircraft,
+       LoadPerformance, RunPerformance},
+  };
+  return kKinds;
+}
+
+std::string KnownKinds(bool types) {
+  std::string out;
+  for (const auto& k : StudyKinds()) out += (out.empty() ? "" : ", ") + std::string(types ? k.document_type : k.kind);
+  return out;
+}
+
+const StudyKind& KindOfType(const std::string& name, const std::string& type) {
+  for (const auto& k : StudyKinds()) {
+    if (type == k.document_type) return k;
+  }
+  throw std::runtime_error(name + ":1:1: proto-message: value " + (type.empty() ? "\"\"" : type) +
+                           " violates: a study document, one of " + KnownKinds(true));
+}
+
+const StudyKind& KindNamed(const std::string& kind) {
+  for (const auto& k : StudyKinds()) {
+    if (kind == k.kind) return k;
+  }
+  throw std::runtime_error("the bundle's study kind '" + kind + "' is not one this orchestrator "
+                           "runs (" + KnownKinds(false) + ")");
+}
+
+/// Ports that stop a study between requests once `cancel` is set (the study's tasks catch the
+/// exception; RunPerformanceStudy rethrows the first one at the end).
+class CancellableTrimPort final : public mission::TrimPort {
+ public:
+  CancellableTrimPort(mission::TrimPort& inner, const std::atomic<bool>* cancel)
+      : inner_(inner), cancel_(cancel) {}
+  std::future<std::vector<mission::TrimAnswer>> Submit(std::vector<mission::TrimQuery> q) override {
+    if (cancel_ != nullptr && cancel_->load()) throw std::runtime_error("cancelled");
+    return inner_.Submit(std::move(q));
+  }
+  mission::PortCounters counters() const override { return inner_.counters(); }
+
+ private:
+  mission::TrimPort& inner_;
+  const std::atomic<bool>* cancel_;
+};
+
+class CancellableEnginePort final : public mission::EnginePort {
+ public:
+  CancellableEnginePort(mission::EnginePort& inner, const std::atomic<bool>* cancel)
+      : inner_(inner), cancel_(cancel) {}
+  std::future<std::vector<mission::EngineAnswer>> Submit(std::vector<mission::EngineQuery> q) override {
+    Check();
+    return inner_.Submit(std::move(q));
+  }
+  std::future<std::vector<mission::RatingAnswer>> SubmitRating(
+      std::vector<mission::RatingQuery> q) override {
+    Check();
+    return inner_.SubmitRating(std::move(q));
+  }
+  mission::PortCounters counters() const override { return inner_.counters(); }
+
+ private:
+  void Check() const {
+    if (cancel_ != nullptr && cancel_->load()) throw std::runtime_error("cancelled");
+  }
+  mission::EnginePort& inner_;
+  const std::atomic<bool>* cancel_;
+};
+
+}  // namespace
+
+doc::MissionBundle BuildStudyBundle(const std::string& study_name, const std::string& study_text,
+                                    const std::string& run_id) {
+  const auto& kind = KindOfType(study_name, config::ProtoMessageLine(study_text));
+  const std::string aircraft_path = kind.aircraft_of(study_name, study_text);
+  doc::MissionBundle bundle;
+  auto* s = bundle.mutable_study();
+  s->set_kind(kind.kind);
+  s->set_name(study_name);
+  s->set_text(study_text);
+  s->set_sha256(Sha256Hex(study_text));
+
+  auto aircraft_doc = config::LoadDocument(aircraft_path);
+  if (!aircraft_doc.ok()) Fail("aircraft " + aircraft_path + " does not load", aircraft_doc.diagnostics);
+  const auto* aircraft = dynamic_cast<const doc::Aircraft*>(aircraft_doc.message.get());
+  if (aircraft == nullptr || aircraft->powerplant().engine().empty()) {
+    throw std::runtime_error(aircraft_path + ": field powerplant.engine violates: a study needs the "
+                                             "aircraft's engine document");
+  }
+  auto* a = bundle.mutable_aircraft();
+  a->set_kind("aircraft");
+  a->set_name(aircraft_path);
+  a->set_text(ReadFile(aircraft_path));
+  a->set_sha256(Sha256Hex(a->text()));
+  const std::string engine_path =
+      (fs::path(aircraft_path).parent_path() / aircraft->powerplant().engine()).lexically_normal().string();
+  auto engine = engine::ResolveEngineDocument(engine_path);
+  if (!engine.ok()) Fail("engine " + engine_path + " does not load", engine.diagnostics);
+  auto* e = bundle.mutable_engine();
+  e->set_kind("engine");
+  e->set_name(engine_path);
+  e->set_text(engine.text);
+  e->set_sha256(Sha256Hex(engine.text));
+  if (kind.needs_emissions) {
+    throw std::logic_error("study kind " + std::string(kind.kind) +
+                           ": bundling the combustors is not built (no study kind needs them yet)");
+  }
+  bundle.mutable_options()->set_run_id(run_id);
+  return bundle;
+}
+
+doc::MissionBundle BuildStudyBundleFromFile(const std::string& path, const std::string& run_id) {
+  return BuildStudyBundle(path, ReadFile(path), run_id);
+}
+
+bool IsStudyBundle(const doc::MissionBundle& bundle) { return bundle.has_study(); }
+
+LoadedStudy LoadStudy(const doc::MissionBundle& bundle) {
+  if (!bundle.has_study()) throw std::runtime_error("the bundle carries no study");
+  const auto& kind = KindNamed(bundle.study().kind());
+  LoadedStudy study;
+  study.kind = kind.kind;
+  study.needs_emissions = kind.needs_emissions;
+  CheckHash(bundle.study());
+  CheckHash(bundle.aircraft());
+  CheckHash(bundle.engine());
+  // The study's aircraft reference resolves to the bundled text, never to a local file.
+  config::ScopedDocumentOverlay overlay(
+      std::map<std::string, std::string>{{bundle.aircraft().name(), bundle.aircraft().text()}});
+  const std::string aircraft_path = kind.aircraft_of(bundle.study().name(), bundle.study().text());
+  if (aircraft_path != bundle.aircraft().name()) {
+    throw std::runtime_error("study " + bundle.study().name() + " names the aircraft " + aircraft_path +
+                             " but the bundle carries " + bundle.aircraft().name());
+  }
+  auto aircraft = trim::ParseAircraftModel(bundle.aircraft().name(), bundle.aircraft().text());
+  if (!aircraft.aircraft) Fail("aircraft " + bundle.aircraft().name() + " does not load", aircraft.diagnostics);
+  study.aircraft = std::make_shared<const trim::AircraftModel>(*aircraft.aircraft);
+  study.aircraft_ref = Ref("aircraft", bundle.aircraft().name(), bundle.aircraft().sha256());
+  study.documents.push_back({"aircraft", bundle.aircraft().name(), bundle.aircraft().text()});
+  auto aircraft_doc = config::ParseDocument(bundle.aircraft().name(), bundle.aircraft().text());
+  const auto* adoc = dynamic_cast<const doc::Aircraft*>(aircraft_doc.message.get());
+  if (adoc == nullptr) Fail("aircraft " + bundle.aircraft().name() + " does not load", aircraft_doc.diagnostics);
+
+  auto engine = engine::ParseEngineModel(bundle.engine().name(), bundle.engine().text());
+  if (!engine.engine) Fail("engine " + bundle.engine().name() + " does not load", engine.diagnostics);
+  study.engine = std::make_shared<const engine::EngineModel>(*engine.engine);
+  study.engine_ref = Ref("engine", bundle.engine().name(), bundle.engine().sha256());
+  study.documents.push_back({"engine", bundle.engine().name(), bundle.engine().text()});
+
+  kind.load(bundle.study().name(), bundle.study().text(), *adoc, study);
+  return study;
+}
+
+StudyResult RunStudy(const LoadedStudy& study, const mission::MissionPorts& ports,
+                     const StudyProgressFn& progress, const std::atomic<bool>* cancel) {
+  const auto& kind = KindNamed(study.kind);
+  if (ports.trim == nullptr || ports.engine == nullptr || (kind.needs_emissions && ports.emissions == nullptr)) {
+    throw std::logic_error("RunStudy: a port the study needs is missing");
+  }
+  StudyResult result;
+  result.kind = study.kind;
+  result.name = study.name;
+  const auto started = std::chrono::steady_clock::now();
+  CancellableTrimPort trim(*ports.trim, cancel);
+  CancellableEnginePort engine(*ports.engine, cancel);
+  kind.run(study, {&trim, &engine, ports.emissions}, progress, result);
+  auto& p = result.provenance;
+  p.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  p.strings["hector_version"] = std::string(Version());
+  p.strings["interface_hash"] = std::string(InterfaceHash());
+  p.strings["study"] = study.name;
+  p.strings["study_kind"] = study.kind;
+  p.models["aircraft"] = study.aircraft_ref.name() + " sha256:" + study.aircraft_ref.sha256();
+  p.models["engine"] = study.engine_ref.name() + " sha256:" + study.engine_ref.sha256();
+  p.trim_counters = ports.trim->counters();
+  p.engine_counters = ports.engine->counters();
+  if (ports.emissions != nullptr) p.emissions_counters = ports.emissions->counters();
+  return result;
+}
+
+std::string DescribeStudyProgress(const LoadedStudy& study, int done, int total,
+                                  std::uint64_t points, double elapsed_s) {
+  char eta[48] = "";
+  if (done > 0 && done < total) {
+    std::snprintf(eta, sizeof eta, " ETA %.0f s", elapsed_s / done * (total - done));
+  }
+  char text[256];
+  std::snprintf(text, sizeof text, "%s %s tasks %d/%d points %llu elapsed %.1f s%s", study.kind.c_str(),
+                study.name.c_str(), done, total, static_cast<unsigned long long>(points), elapsed_s, eta);
+  return text;
+}
+
+}  // namespace hector::job

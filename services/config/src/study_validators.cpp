@@ -1,0 +1,89 @@
+#include "study_validators.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <optional>
+
+#include "hector/config/document.hpp"
+#include "hector/proto/aircraft.pb.h"
+#include "hector/proto/study.pb.h"
+
+namespace hector::config {
+
+namespace {
+
+/// The study's aircraft, resolved relative to the study file; an error at `aircraft` when it is
+/// missing, does not load, or has no engine document.
+std::optional<doc::Aircraft> LoadStudyAircraft(const std::string& aircraft, Checker& c) {
+  if (!c.Check(!aircraft.empty(), "aircraft", "\"\"",
+               "a study names its aircraft document (path relative to this file)")) {
+    return std::nullopt;
+  }
+  const auto path = (std::filesystem::path(c.file()).parent_path() / aircraft).lexically_normal();
+  auto doc = LoadDocument(path.string());
+  std::string problem;
+  if (!doc.ok()) {
+    for (const auto& d : doc.diagnostics) {
+      if (d.severity == Diagnostic::Severity::kError) {
+        problem = d.ToString();
+        break;
+      }
+    }
+  } else if (doc.type_name != doc::Aircraft::descriptor()->full_name()) {
+    problem = path.string() + " is a " + doc.type_name;
+  }
+  c.Check(problem.empty(), "aircraft", "\"" + aircraft + "\"",
+          "an aircraft document (hector.doc.Aircraft, path relative to the study file) that "
+          "loads without errors: " + problem);
+  if (!problem.empty()) return std::nullopt;
+  const auto& a = dynamic_cast<const doc::Aircraft&>(*doc.message);
+  c.Check(!a.powerplant().engine().empty(), "aircraft", "\"" + aircraft + "\"",
+          "the aircraft names its engine document (powerplant.engine): a performance study "
+          "evaluates the engine");
+  return a;
+}
+
+}  // namespace
+
+void ValidatePerformanceStudy(const google::protobuf::Message& message, Checker& c) {
+  const auto& s = dynamic_cast<const doc::PerformanceStudy&>(message);
+  const auto aircraft = LoadStudyAircraft(s.aircraft(), c);
+  for (int i = 0; i < s.gross_masses_kg_size(); ++i) {
+    const double m = s.gross_masses_kg(i);
+    c.CheckElement(m > 0.0 && m <= 100000.0, "gross_masses_kg", i, m,
+                   "0 < gross_masses_kg <= 100000");
+    if (aircraft && m > aircraft->max_takeoff_mass_kg()) {
+      c.Warn(false, "gross_masses_kg",
+             "value " + FormatValue(m) + " kg is above the MTOW " +
+                 FormatValue(aircraft->max_takeoff_mass_kg()) +
+                 " kg: evaluated, the points keep their flags");
+    }
+  }
+  for (int i = 0; i < s.altitudes_m_size(); ++i) {
+    const double h = s.altitudes_m(i);
+    c.CheckElement(h >= -500.0 && h <= 9000.0, "altitudes_m", i, h, "-500 <= altitudes_m <= 9000");
+  }
+  c.InRange("isa_dev_K", s.isa_dev_k(), -60.0, 60.0);
+  if (c.Check(s.has_speeds(), "speeds", "",
+              "a performance study needs its airspeed grid `speeds { min_kt step_kt max_kt }`")) {
+    auto g = c.Child("speeds");
+    const auto& sp = s.speeds();
+    const bool lo = g.Positive("min_kt", sp.min_kt());
+    const bool step = g.Positive("step_kt", sp.step_kt());
+    const bool hi = g.Check(sp.max_kt() >= sp.min_kt(), "max_kt", sp.max_kt(), "max_kt >= min_kt");
+    g.Check(sp.max_kt() <= 250.0, "max_kt", sp.max_kt(), "max_kt <= 250");
+    if (lo && step && hi) {
+      const double n = std::floor((sp.max_kt() - sp.min_kt()) / sp.step_kt() + 1e-9) + 1.0;
+      g.Check(n <= 1000.0, "step_kt", sp.step_kt(),
+              "at most 1000 speeds from min_kt to max_kt (this step gives " + FormatValue(n) + ")");
+    }
+  }
+  for (int i = 0; i < s.ceiling_isa_devs_k_size(); ++i) {
+    const double d = s.ceiling_isa_devs_k(i);
+    c.CheckElement(d >= -60.0 && d <= 60.0, "ceiling_isa_devs_K", i, d,
+                   "-60 <= ceiling_isa_devs_K <= 60");
+  }
+  c.InRange("concurrency", s.concurrency(), 0.0, 256.0);
+}
+
+}  // namespace hector::config
