@@ -10,3 +10,9 @@ hector_gtest(result_codec_test unit TIMEOUT 120 SOURCES result_codec_test.cpp
 hector_gtest(mission_validation_test validation TIMEOUT 900 SOURCES mission_validation_test.cpp
              LIBS hector_mission_job hector_mission_report nlohmann_json::nlohmann_json)
 add_dependencies(mission_validation_test hector)
+# Study jobs (issue 14 item 4): the study result codec and RunStudy on the in-process trim (unit),
+# study documents and their located errors (unit), `hector performance` through private services
+# against --in-process with a killed replica (integration).
+hector_gtest(study_codec_test unit TIMEOUT 120 SOURCES study_codec_test.cpp LIBS hector_mission_job)
+hector_gtest(study_document_test unit SOURCES study_document_test.cpp LIBS hector_mission_config)
+add_dependencies(study_document_test hector)

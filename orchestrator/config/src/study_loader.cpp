@@ -12,6 +12,7 @@ namespace {
 
 LoadedPerformanceStudy Convert(const std::string& path, config::LoadedDocument doc) {
   LoadedPerformanceStudy out;
+  const bool ok = doc.ok();
   out.diagnostics = std::move(doc.diagnostics);
   const std::string want = doc::PerformanceStudy::descriptor()->full_name();
   if (doc.message != nullptr && doc.type_name != want) {
@@ -19,7 +20,7 @@ LoadedPerformanceStudy Convert(const std::string& path, config::LoadedDocument d
                                "value " + doc.type_name + " violates: a " + want + " document"});
     return out;
   }
-  if (!doc.ok()) return out;
+  if (!ok) return out;
   const auto& s = dynamic_cast<const doc::PerformanceStudy&>(*doc.message);
   PerformanceStudyDefinition d;
   d.name = s.header().name();

@@ -51,20 +51,19 @@ bool Checker::Check(bool ok, const std::string& field, double value, const std::
   return Check(ok, field, FormatValue(value), rule);
 }
 
-bool Checker::CheckElement(bool ok, const std::string& field, int index, double value,
+bool Checker::CheckElement(bool ok, const std::string& field, int index, int count, double value,
                            const std::string& rule) {
   if (ok) return true;
   SourceLocation where = fallback_;
   const gp::FieldDescriptor* fd = descriptor_ ? descriptor_->FindFieldByName(field) : nullptr;
   if (fd != nullptr && fd->is_repeated() && tree_ != nullptr) {
-    // A list `[a, b]` records one location, the field's: use it for every element.
-    for (int i : {index, 0}) {
-      auto loc = tree_->GetLocation(fd, i);
-      if (loc.line >= 0) {
-        where = {file_, loc.line + 1, loc.column + 1};
-        break;
-      }
-    }
+    // The parser records one location per `field:` occurrence, and a list `[a, b]` is one: the
+    // element's own location only when every element was written on its own, else the first.
+    int locations = 0;
+    while (tree_->GetLocation(fd, locations).line >= 0) ++locations;
+    const int at = locations == count && index < count ? index : 0;
+    auto loc = tree_->GetLocation(fd, at);
+    if (loc.line >= 0) where = {file_, loc.line + 1, loc.column + 1};
   }
   out_->push_back({Diagnostic::Severity::kError, where, PathOf(field, index),
                    "value " + FormatValue(value) + " violates: " + rule});

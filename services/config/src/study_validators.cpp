@@ -50,7 +50,7 @@ void ValidatePerformanceStudy(const google::protobuf::Message& message, Checker&
   const auto aircraft = LoadStudyAircraft(s.aircraft(), c);
   for (int i = 0; i < s.gross_masses_kg_size(); ++i) {
     const double m = s.gross_masses_kg(i);
-    c.CheckElement(m > 0.0 && m <= 100000.0, "gross_masses_kg", i, m,
+    c.CheckElement(m > 0.0 && m <= 100000.0, "gross_masses_kg", i, s.gross_masses_kg_size(), m,
                    "0 < gross_masses_kg <= 100000");
     if (aircraft && m > aircraft->max_takeoff_mass_kg()) {
       c.Warn(false, "gross_masses_kg",
@@ -61,7 +61,7 @@ void ValidatePerformanceStudy(const google::protobuf::Message& message, Checker&
   }
   for (int i = 0; i < s.altitudes_m_size(); ++i) {
     const double h = s.altitudes_m(i);
-    c.CheckElement(h >= -500.0 && h <= 9000.0, "altitudes_m", i, h, "-500 <= altitudes_m <= 9000");
+    c.CheckElement(h >= -500.0 && h <= 9000.0, "altitudes_m", i, s.altitudes_m_size(), h, "-500 <= altitudes_m <= 9000");
   }
   c.InRange("isa_dev_K", s.isa_dev_k(), -60.0, 60.0);
   if (c.Check(s.has_speeds(), "speeds", "",
@@ -80,7 +80,7 @@ void ValidatePerformanceStudy(const google::protobuf::Message& message, Checker&
   }
   for (int i = 0; i < s.ceiling_isa_devs_k_size(); ++i) {
     const double d = s.ceiling_isa_devs_k(i);
-    c.CheckElement(d >= -60.0 && d <= 60.0, "ceiling_isa_devs_K", i, d,
+    c.CheckElement(d >= -60.0 && d <= 60.0, "ceiling_isa_devs_K", i, s.ceiling_isa_devs_k_size(), d,
                    "-60 <= ceiling_isa_devs_K <= 60");
   }
   c.InRange("concurrency", s.concurrency(), 0.0, 256.0);

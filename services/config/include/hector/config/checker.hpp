@@ -20,9 +20,10 @@ class Checker {
   /// Adds an error "value <value> violates: <rule>" at `field` unless `ok`.
   bool Check(bool ok, const std::string& field, const std::string& value, const std::string& rule);
   bool Check(bool ok, const std::string& field, double value, const std::string& rule);
-  /// The same for element `index` of a repeated scalar field (path `field[index]`, at the
-  /// element's position, or the field's first one when the list is written `[a, b, ...]`).
-  bool CheckElement(bool ok, const std::string& field, int index, double value,
+  /// The same for element `index` of the `count` elements of a repeated scalar field (path
+  /// `field[index]`): at the element's own position when each element is written as its own
+  /// `field: value`, else at the field's first occurrence (a list `[a, b]` has one position).
+  bool CheckElement(bool ok, const std::string& field, int index, int count, double value,
                     const std::string& rule);
   /// Adds a warning at `field` unless `ok`.
   void Warn(bool ok, const std::string& field, const std::string& message);
