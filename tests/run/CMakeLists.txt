@@ -16,3 +16,6 @@ add_dependencies(mission_validation_test hector)
 hector_gtest(study_codec_test unit TIMEOUT 120 SOURCES study_codec_test.cpp LIBS hector_mission_job)
 hector_gtest(study_document_test unit SOURCES study_document_test.cpp LIBS hector_mission_config)
 add_dependencies(study_document_test hector)
+hector_gtest(study_service_test integration DOMAIN 15 LOCK TIMEOUT 240
+             SOURCES study_service_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(study_service_test hector hector-trim hector-engine hector-orchestrator)
