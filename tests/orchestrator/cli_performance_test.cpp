@@ -57,10 +57,12 @@ TEST(CliPerformance, UsageErrors) {
                        "--in-process"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("STEP > 0"), std::string::npos) << r.err;
-  r = RunCommand({BinPath("hector"), "performance", "--aircraft",
-                  SourcePath("data/aircraft/bo105.textproto")});
+  r = RunCommand({BinPath("hector"), "performance", "--in-process"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("only --in-process is built so far"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--aircraft FILE or --study FILE is required"), std::string::npos) << r.err;
+  r = RunCommand({BinPath("hector"), "performance", "--aircraft",
+                  SourcePath("data/aircraft/bo105.textproto"), "--services", "sometimes"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
 }
 
 }  // namespace
