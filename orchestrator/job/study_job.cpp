@@ -60,18 +60,6 @@ void CheckHash(const doc::BundledDocument& d) {
   }
 }
 
-/// A double field of `message` by name, when the schema has it (fields being added to the
-/// aircraft document: read them once they exist, without depending on them at compile time).
-std::optional<double> DoubleFieldIfPresent(const google::protobuf::Message& message,
-                                           const char* name) {
-  const auto* f = message.GetDescriptor()->FindFieldByName(name);
-  if (f == nullptr || f->is_repeated() ||
-      f->cpp_type() != google::protobuf::FieldDescriptor::CPPTYPE_DOUBLE) {
-    return std::nullopt;
-  }
-  return message.GetReflection()->GetDouble(message, f);
-}
-
 // ------------------------------------------------------------------------ performance study
 std::string PerformanceAircraft(const std::string& name, const std::string& text) {
   auto loaded = mission::ParsePerformanceStudy(name, text);
@@ -79,7 +67,7 @@ std::string PerformanceAircraft(const std::string& name, const std::string& text
   return loaded.study->aircraft_path;
 }
 
-void LoadPerformance(const std::string& name, const std::string& text, const doc::Aircraft& adoc,
+void LoadPerformance(const std::string& name, const std::string& text, const doc::Aircraft& /*adoc*/,
                      LoadedStudy& study) {
   auto loaded = mission::ParsePerformanceStudy(name, text);
   if (!loaded.study) Fail("study " + name + " does not load", loaded.diagnostics);
@@ -94,13 +82,9 @@ void LoadPerformance(const std::string& name, const std::string& text, const doc
   r.ceiling_isa_devs_K = d.ceiling_isa_devs_K;
   r.engine_count = study.aircraft->power.engine_count;
   r.transmission_takeoff_per_engine_W = study.aircraft->power.power_available_per_engine_W;
-  if (adoc.has_power_budget()) {
-    if (auto mcp = DoubleFieldIfPresent(adoc.power_budget(), "max_continuous_power_per_engine_kw")) {
-      r.transmission_mcp_per_engine_W = *mcp * 1e3;
-    }
-  }
-  if (auto skid = DoubleFieldIfPresent(adoc, "hover_ige_skid_height_m"); skid && *skid > 0.0) {
-    r.ige_skid_height_m = *skid;
+  r.transmission_mcp_per_engine_W = study.aircraft->power.max_continuous_per_engine_W;
+  if (study.aircraft->hover_ige_skid_height_m > 0.0) {
+    r.ige_skid_height_m = study.aircraft->hover_ige_skid_height_m;
   }
   r.concurrency = d.concurrency;
   study.task_count =

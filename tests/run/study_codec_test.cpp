@@ -3,7 +3,7 @@
 // subnormal, NaN with a payload, huge), comes back bit-identical, optionals set and unset alike;
 // a study run on the real Bo 105 trim (in-process) through RunStudy survives the round trip
 // bit for bit and does not depend on the concurrency. The engine's power available comes from
-// a fake rating here: the engine port's rating service is not on this branch yet.
+// a closed-form fake rating here, so the codec test does not move with the engine's limits.
 #include <gtest/gtest.h>
 
 #include <bit>
