@@ -51,6 +51,25 @@ bool Checker::Check(bool ok, const std::string& field, double value, const std::
   return Check(ok, field, FormatValue(value), rule);
 }
 
+bool Checker::CheckElement(bool ok, const std::string& field, int index, int count, double value,
+                           const std::string& rule) {
+  if (ok) return true;
+  SourceLocation where = fallback_;
+  const gp::FieldDescriptor* fd = descriptor_ ? descriptor_->FindFieldByName(field) : nullptr;
+  if (fd != nullptr && fd->is_repeated() && tree_ != nullptr) {
+    // The parser records one location per `field:` occurrence, and a list `[a, b]` is one: the
+    // element's own location only when every element was written on its own, else the first.
+    int locations = 0;
+    while (tree_->GetLocation(fd, locations).line >= 0) ++locations;
+    const int at = locations == count && index < count ? index : 0;
+    auto loc = tree_->GetLocation(fd, at);
+    if (loc.line >= 0) where = {file_, loc.line + 1, loc.column + 1};
+  }
+  out_->push_back({Diagnostic::Severity::kError, where, PathOf(field, index),
+                   "value " + FormatValue(value) + " violates: " + rule});
+  return false;
+}
+
 void Checker::Warn(bool ok, const std::string& field, const std::string& message) {
   if (ok) return;
   out_->push_back({Diagnostic::Severity::kWarning, LocationOf(field), PathOf(field), message});
