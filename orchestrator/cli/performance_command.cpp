@@ -263,8 +263,15 @@ int Output(const PerformanceArgs& args, const job::LoadedStudy& loaded, const jo
     }
   }
   if (!args.plots_dir.empty()) {
-    for (const auto& path : mission::WritePerformancePlots(study.curves, args.plots_dir)) {
-      std::fprintf(stderr, "hector performance: wrote %s\n", path.string().c_str());
+    try {
+      auto images = mission::WritePerformancePlots(study.curves, args.plots_dir);
+      if (!study.ceilings.empty()) images.push_back(mission::WriteCeilingPlot(study.ceilings, args.plots_dir));
+      for (const auto& path : images) {
+        std::fprintf(stderr, "hector performance: wrote %s\n", path.string().c_str());
+      }
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "hector performance: plots: %s\n", e.what());
+      return kExitInvalid;
     }
   }
   std::fflush(stdout);
@@ -363,7 +370,8 @@ void AddPerformanceCommand(CLI::App& app, const dds::CommonFlags& flags, std::fu
   for (auto* o : defining) study->excludes(o);
   cmd->add_option("--json", args->json_path, "write the curves and ceilings as JSON");
   cmd->add_option("--csv", args->csv_path, "write every grid point as CSV");
-  cmd->add_option("--plots", args->plots_dir, "write fuel-flow and specific-range plots (gnuplot SVG) here");
+  cmd->add_option("--plots", args->plots_dir,
+                  "write fuel-flow, specific-range and hover-ceiling plots (gnuplot SVG) here");
   cmd->add_flag("--in-process", args->in_process, "run the models here (no DDS participant)");
   cmd->add_option("--services", args->services,
                   "auto (use a complete ready set, else start a private one) | private | existing")

@@ -28,8 +28,8 @@ TEST(StudyDocument, TheShippedStudyLoadsWithItsGrid) {
   EXPECT_EQ(s.aircraft_path, SourcePath("data/aircraft/bo105.textproto"));
   EXPECT_EQ(s.gross_masses_kg, (std::vector<double>{1500, 1800, 2100, 2300, 2500}));
   ASSERT_EQ(s.speeds_kt.size(), 29u);
-  EXPECT_EQ(s.speeds_kt.front(), 4.0);
-  EXPECT_EQ(s.speeds_kt.back(), 116.0);
+  EXPECT_EQ(s.speeds_kt.front(), 6.0);
+  EXPECT_EQ(s.speeds_kt.back(), 132.0);
   EXPECT_EQ(s.ceiling_isa_devs_K, (std::vector<double>{0, 20}));
   EXPECT_EQ(s.concurrency, 8);
 }

@@ -572,8 +572,14 @@ PerformanceStudy RunPerformanceStudy(TrimPort& trim, EnginePort& engine,
       }
       const int d = ++done;
       if (progress) {
-        std::lock_guard lock(progress_mutex);
-        progress(d, total);
+        try {
+          std::lock_guard lock(progress_mutex);
+          progress(d, total);
+        } catch (...) {  // a callback that throws (e.g. to cancel) ends the study with it
+          std::lock_guard lock(failure_mutex);
+          if (!failure) failure = std::current_exception();
+          next = total;  // no further tasks
+        }
       }
     }
   };

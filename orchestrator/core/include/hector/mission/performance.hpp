@@ -155,7 +155,8 @@ struct PerformanceStudy {
   std::vector<HoverCeiling> ceilings;      // ISA-deviation-major, then mass
 };
 
-/// Progress of a study: tasks (curves + ceilings) done of the total.
+/// Progress of a study: tasks (curves + ceilings) done of the total. A callback that throws stops
+/// the study (no further task starts) and RunPerformanceStudy rethrows it.
 using StudyProgress = std::function<void(int done, int total)>;
 
 /// Runs the study through the ports (thread-safe ports required when concurrency > 1). Every
