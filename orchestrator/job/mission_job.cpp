@@ -11,6 +11,7 @@
 #include "hector/common/build_info.hpp"
 #include "hector/common/sha256.hpp"
 #include "hector/config/document.hpp"
+#include "hector/config/mass_model.hpp"
 #include "hector/emissions/combustor_loader.hpp"
 #include "hector/engine/engine_loader.hpp"
 #include "hector/mission/mission_loader.hpp"
@@ -192,6 +193,16 @@ LoadedJob LoadJob(const doc::MissionBundle& bundle) {
   }
   auto& lim = o.aircraft;
   lim.operating_mass_kg = job.aircraft->operating_mass_kg;
+  if (!job.mission.mass_model.empty()) {
+    // The mission's mass model (mission.proto `mass_model`; the validator has checked the name).
+    const auto ow = adoc != nullptr ? config::MassModelOperatingMass_kg(*adoc, job.mission.mass_model)
+                                    : std::nullopt;
+    if (!ow) {
+      throw std::runtime_error(bundle.mission_name() + ": field mass_model violates: a mass model "
+                               "of the aircraft's mass block (\"" + job.mission.mass_model + "\")");
+    }
+    lim.operating_mass_kg = *ow;
+  }
   lim.max_takeoff_mass_kg = job.aircraft->max_takeoff_mass_kg;
   lim.usable_fuel_kg = adoc != nullptr ? adoc->usable_fuel_capacity_kg() : 0.0;
   lim.engine_count = job.aircraft->power.engine_count;

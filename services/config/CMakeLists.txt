@@ -4,7 +4,8 @@ add_library(hector_config STATIC
   src/diagnostic.cpp
   src/document.cpp
   src/checker.cpp
-  src/validators.cpp)
+  src/validators.cpp
+  src/mass_model.cpp)
 target_include_directories(hector_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hector_config PUBLIC hector_common hector_proto)
 hector_target_warnings(hector_config)

@@ -113,7 +113,19 @@ LoadedMission Convert(const std::string& path, config::LoadedDocument doc) {
   r.defaults.vertical_rate_m_per_s = Or(m.defaults().vertical_rate_m_per_s(), 1.5);
   r.defaults.turn_rate_deg_per_s = Or(m.defaults().turn_rate_deg_per_s(), 5.0);
   r.initial_payload_kg = m.initial_payload_kg();
-  for (const auto& t : m.tasks()) r.tasks.push_back({t.label(), ToTask(t, r.defaults)});
+  r.mass_model = m.mass_model();
+  {
+    using R = ReservePolicy::Kind;
+    switch (m.reserve().policy_case()) {
+      case doc::ReservePolicy::kFixedKg: r.reserve = {R::kFixed, m.reserve().fixed_kg()}; break;
+      case doc::ReservePolicy::kTimeS: r.reserve = {R::kTime, m.reserve().time_s()}; break;
+      case doc::ReservePolicy::kFraction: r.reserve = {R::kFraction, m.reserve().fraction()}; break;
+      case doc::ReservePolicy::POLICY_NOT_SET: break;
+    }
+  }
+  for (const auto& t : m.tasks()) {
+    r.tasks.push_back({t.label(), ToTask(t, r.defaults), t.time_step_s()});
+  }
   out.mission = std::move(r);
   return out;
 }

@@ -59,6 +59,9 @@ class Builder {
     p.geometry = geometry;
     p.task_index = task_;
     p.task_label = label_;
+    if (task_ >= 0 && static_cast<size_t>(task_) < m_.tasks.size()) {
+      p.time_step_s = m_.tasks[static_cast<size_t>(task_)].time_step_s;
+    }
     p.t_start_s = t_s_;
     p.payload_kg = payload_kg_;
     p.start = pos_;

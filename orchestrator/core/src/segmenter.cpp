@@ -15,10 +15,12 @@ MissionProfile SegmentFlightPath(const FlightPath& path, double time_step_s,
   }
   MissionProfile out;
   for (const auto& piece : path.pieces()) {
-    const int n = std::max(1, static_cast<int>(std::ceil(piece.duration_s / time_step_s - 1e-9)));
+    // A task element may set its own segment length (mission.proto TaskElement.time_step_s).
+    const double dt = piece.time_step_s > 0.0 ? piece.time_step_s : time_step_s;
+    const int n = std::max(1, static_cast<int>(std::ceil(piece.duration_s / dt - 1e-9)));
     for (int i = 0; i < n; ++i) {
-      const double t0 = i * time_step_s;
-      const double t1 = i + 1 == n ? piece.duration_s : (i + 1) * time_step_s;
+      const double t0 = i * dt;
+      const double t1 = i + 1 == n ? piece.duration_s : (i + 1) * dt;
       Segment s;
       s.index = static_cast<int>(out.segments.size());
       s.task_index = piece.task_index;

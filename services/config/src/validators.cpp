@@ -10,6 +10,7 @@
 #include "hector/common/isa.hpp"
 #include "hector/common/vne.hpp"
 #include "hector/config/document.hpp"
+#include "hector/config/mass_model.hpp"
 #include "hector/proto/aircraft.pb.h"
 #include "hector/proto/document.pb.h"
 #include "hector/proto/mission.pb.h"
@@ -31,6 +32,7 @@ void ValidateAirspeed(Checker& c, double v) { c.InRange("airspeed_m_per_s", v, 0
 
 void ValidateTask(const doc::TaskElement& t, Checker c) {
   using E = doc::TaskElement;
+  c.InRange("time_step_s", t.time_step_s(), 0.0, 600.0);
   switch (t.element_case()) {
     case E::ELEMENT_NOT_SET:
       c.Check(false, "element", "", "a task element must set exactly one of ground_idle, hover, "
@@ -351,6 +353,11 @@ void ValidateFlight(const doc::Mission& m, const std::optional<doc::Aircraft>& a
   double payload_kg = m.initial_payload_kg();
   double max_payload_kg = payload_kg;
   std::string max_payload_field = "initial_payload_kg";
+  // The operating mass: the mission's mass model when it names one (checked in ValidateMission).
+  double ow = aircraft ? aircraft->operating_mass_kg() : 0.0;
+  if (aircraft && !m.mass_model().empty()) {
+    ow = MassModelOperatingMass_kg(*aircraft, m.mass_model()).value_or(ow);
+  }
   Checker max_payload_checker = c;
   const double vertical_default = m.defaults().vertical_rate_m_per_s() > 0.0
                                       ? m.defaults().vertical_rate_m_per_s()
@@ -370,7 +377,7 @@ void ValidateFlight(const doc::Mission& m, const std::optional<doc::Aircraft>& a
   auto vne_check = [&](Checker& s, double tas, double lowest_msl_m) {
     if (!aircraft || tas <= 0.0) return;
     const double max_aum = std::min(aircraft->max_takeoff_mass_kg(),
-                                    aircraft->operating_mass_kg() + payload_kg +
+                                    ow + payload_kg +
                                         aircraft->usable_fuel_capacity_kg());
     // The rule the trim core flags with (hector/common/vne.hpp), at the heaviest AUM the element
     // can have.
@@ -413,7 +420,7 @@ void ValidateFlight(const doc::Mission& m, const std::optional<doc::Aircraft>& a
           // boundary; methodology §0: 5 m/s is Vd/vh ~ 0.44, in vortex-ring state).
           const double rho = ambient_at(elevation_m + agl_m).density_kg_per_m3;
           const double area = M_PI * aircraft->rotor_radius_m() * aircraft->rotor_radius_m();
-          const double w = (aircraft->operating_mass_kg() + payload_kg) * isa::kGravity_m_per_s2;
+          const double w = (ow + payload_kg) * isa::kGravity_m_per_s2;
           const double vh = std::sqrt(w / (2.0 * rho * area));
           s.Warn(rate < 0.25 * vh, "rate_m_per_s",
                  "value " + FormatValue(rate) + " m/s is Vd/vh = " +
@@ -467,9 +474,9 @@ void ValidateFlight(const doc::Mission& m, const std::optional<doc::Aircraft>& a
         s.Check(payload_kg >= -1e-9, "delta_kg", t.payload_change().delta_kg(),
                 "payload in effect >= 0 (it would be " + FormatValue(payload_kg) + " kg)");
         if (aircraft) {
-          s.Check(aircraft->operating_mass_kg() + payload_kg <= aircraft->max_takeoff_mass_kg(),
+          s.Check(ow + payload_kg <= aircraft->max_takeoff_mass_kg(),
                   "delta_kg", t.payload_change().delta_kg(),
-                  "OW " + FormatValue(aircraft->operating_mass_kg()) + " kg + payload in effect " +
+                  "OW " + FormatValue(ow) + " kg + payload in effect " +
                       FormatValue(payload_kg) + " kg <= MTOW " +
                       FormatValue(aircraft->max_takeoff_mass_kg()) + " kg");
         }
@@ -486,7 +493,6 @@ void ValidateFlight(const doc::Mission& m, const std::optional<doc::Aircraft>& a
     }
   }
   if (!aircraft) return;
-  const double ow = aircraft->operating_mass_kg();
   const double mtow = aircraft->max_takeoff_mass_kg();
   if (max_payload_field == "initial_payload_kg") {
     c.Check(ow + m.initial_payload_kg() <= mtow, "initial_payload_kg", m.initial_payload_kg(),
@@ -550,7 +556,15 @@ void ValidateMission(const google::protobuf::Message& message, Checker& c) {
   if (m.has_origin()) ValidateWaypoint(m.origin(), c.Child("origin"));
   c.Check(m.tasks_size() > 0, "tasks", "0 tasks", "a mission has at least one task element");
   for (int i = 0; i < m.tasks_size(); ++i) ValidateTask(m.tasks(i), c.Child("tasks", i));
-  ValidateFlight(m, LoadAircraft(m, c), c);
+  const auto aircraft = LoadAircraft(m, c);
+  if (aircraft && !m.mass_model().empty()) {
+    c.Check(MassModelOperatingMass_kg(*aircraft, m.mass_model()).has_value(), "mass_model",
+            "\"" + m.mass_model() + "\"",
+            aircraft->has_mass() ? "a mass model of the aircraft's mass block (" +
+                                       MassModelNames(*aircraft) + ")"
+                                 : "a mass model of the aircraft's mass block (the aircraft has none)");
+  }
+  ValidateFlight(m, aircraft, c);
 }
 
 }  // namespace

@@ -60,6 +60,7 @@ struct PathPiece {
   double payload_kg = 0.0;
   bool in_ground_effect = false;
   double idle_power_fraction = 0.0;  // ground idle only
+  double time_step_s = 0.0;  // segment length of this piece's task; 0 = the mission's
 
   double airspeed_m_per_s = 0.0;
   double horizontal_airspeed_m_per_s = 0.0;

@@ -82,6 +82,8 @@ std::string_view TaskKindName(const TaskData& data);
 struct TaskElement {
   std::string label;
   TaskData data;
+  /// Segment length of this element's pieces; 0 = Mission::time_step_s (mission.proto).
+  double time_step_s = 0.0;
 };
 
 /// Paper settings (methodology §0): forward-flight climb/descent 5 m/s, vertical 1.5 m/s,
@@ -111,10 +113,13 @@ struct Mission {
   double isa_deviation_K = 0.0;
   double wind_speed_m_per_s = 0.0;
   double wind_from_direction_deg = 0.0;  // meteorological convention
-  double time_step_s = 5.0;
+  double time_step_s = 5.0;  // default segment length; a task element may set its own
   MissionDefaults defaults;
   double initial_payload_kg = 0.0;
   ReservePolicy reserve;  // take-off fuel = mission fuel burn + reserve
+  /// Mass model of the aircraft's mass block whose operating mass the mission uses; empty = the
+  /// aircraft's operating_mass_kg (mission.proto `mass_model`).
+  std::string mass_model;
   std::vector<TaskElement> tasks;
 };
 

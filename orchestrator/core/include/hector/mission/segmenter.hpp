@@ -54,11 +54,13 @@ struct MissionProfile {
   double idle_fraction = 0.0;                    // ground-idle time / mission time
 };
 
-/// Builds the flight path and segments it with `mission.time_step_s`. Throws hector::ModelError
+/// Builds the flight path and segments it with `mission.time_step_s` (a piece whose task element
+/// sets its own `time_step_s` is cut at that length). Throws hector::ModelError
 /// for an impossible geometry.
 MissionProfile SegmentMission(const Mission& mission);
 
 /// Same on a flight path already built.
+/// Same on a flight path already built; `time_step_s` for pieces without their own step.
 MissionProfile SegmentFlightPath(const FlightPath& path, double time_step_s, double isa_deviation_K);
 
 }  // namespace hector::mission
