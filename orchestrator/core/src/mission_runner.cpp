@@ -93,7 +93,7 @@ bool MissionRunOptions::IsValid(std::string* why) const {
   if (!(tolerance > 0.0 && tolerance < 1.0)) return fail("tolerance in (0, 1)");
   if (max_iterations < 1) return fail("max_iterations >= 1");
   if (batch_points < 1) return fail("batch_points >= 1");
-  if (calibrations.empty()) return fail("at least one calibration");
+  if (evaluate_emissions && calibrations.empty()) return fail("at least one calibration");
   if (!(reserve.value >= 0.0)) return fail("reserve value >= 0");
   if (reserve.kind == ReservePolicy::Kind::kFraction && reserve.value > 1.0) {
     return fail("reserve fraction <= 1");
@@ -255,7 +255,7 @@ class Runner {
     result_.provenance.wall_time_s = Seconds(t0, t1);
     result_.provenance.trim_counters = ports_.trim->counters();
     result_.provenance.engine_counters = ports_.engine->counters();
-    result_.provenance.emissions_counters = ports_.emissions->counters();
+    if (ports_.emissions) result_.provenance.emissions_counters = ports_.emissions->counters();
     if (opt_.on_progress) {
       MissionProgress p;
       p.stage = MissionProgress::Stage::kDone;
@@ -767,17 +767,19 @@ class Runner {
     for (size_t k = 0; k < n_; ++k) result_.segments[k].cumulative_fuel_kg = fuel.at_mid[k];
     CheckLimits(st, iteration);
 
-    const auto t_em = Clock::now();
-    const bool emissions_ok = Emissions(iteration);
-    result_.provenance.stage_wall_time_s["emissions"] = Seconds(t_em, Clock::now());
-    if (cancelled_) {
-      result_.status = MissionStatus::kCancelled;
-      result_.message = "cancelled during the emissions stage";
-      return;
+    if (opt_.evaluate_emissions) {
+      const auto t_em = Clock::now();
+      const bool emissions_ok = Emissions(iteration);
+      result_.provenance.stage_wall_time_s["emissions"] = Seconds(t_em, Clock::now());
+      if (cancelled_) {
+        result_.status = MissionStatus::kCancelled;
+        result_.message = "cancelled during the emissions stage";
+        return;
+      }
+      const auto t_mean = Clock::now();
+      if (emissions_ok) Means(st, iteration);
+      result_.provenance.stage_wall_time_s["mean"] = Seconds(t_mean, Clock::now());
     }
-    const auto t_mean = Clock::now();
-    if (emissions_ok) Means(st, iteration);
-    result_.provenance.stage_wall_time_s["mean"] = Seconds(t_mean, Clock::now());
     Idle(st, fuel);
 
     if (port_failure_) {
@@ -815,11 +817,17 @@ class Runner {
 
   /// Mass and power limits on the final trajectory (they depend on the assumed take-off fuel,
   /// physical only at the fixed point). The first offending segment is reported; at a tie the
-  /// mass checks come first.
+  /// mass checks come first. The fixed point determines the take-off fuel only to its accuracy:
+  /// stopped at |B + R - T_n| <= tol (B + R), the iterate is within tol T / (1 - dB/dT) of the
+  /// fixed point, <= 2 tol T for dB/dT <= 1/2 (a mission's burn grows far slower than its take-off
+  /// fuel). A mass limit counts as exceeded beyond that slack, so a mission planned to take off at
+  /// exactly MTOW or with full tanks (a payload-range point) is not made infeasible by where the
+  /// iteration happened to stop.
   void CheckLimits(const std::vector<SegState>& st, int iteration) {
     if (result_.infeasible) return;
     const auto& a = opt_.aircraft;
-    if (result_.takeoff_fuel_kg > a.usable_fuel_kg) {
+    const double slack_kg = 2.0 * opt_.tolerance * result_.takeoff_fuel_kg;
+    if (result_.takeoff_fuel_kg > a.usable_fuel_kg + slack_kg) {
       SetInfeasible(0, iteration, "fuel_above_usable",
                     "take-off fuel " + Num(result_.takeoff_fuel_kg) + " kg above usable " +
                         Num(a.usable_fuel_kg) + " kg",
@@ -827,7 +835,7 @@ class Runner {
       return;
     }
     for (size_t k = 0; k < n_; ++k) {
-      if (st[k].aum_kg > a.max_takeoff_mass_kg) {
+      if (st[k].aum_kg > a.max_takeoff_mass_kg + slack_kg) {
         SetInfeasible(
             static_cast<int>(k), iteration, "aum_above_mtow",
             "AUM " + Num(st[k].aum_kg) + " kg above MTOW " + Num(a.max_takeoff_mass_kg) + " kg",
@@ -1087,8 +1095,10 @@ MissionResult RunMission(const std::string& mission_name, const MissionProfile& 
   if (!options.IsValid(&why)) {
     throw ConfigError({}, "mission run options", "", why);
   }
-  if (!ports.trim || !ports.engine || !ports.emissions) {
-    throw ConfigError({}, "ports", "null", "trim, engine and emissions ports are required");
+  if (!ports.trim || !ports.engine || (options.evaluate_emissions && !ports.emissions)) {
+    throw ConfigError({}, "ports", "null",
+                      "trim and engine ports are required, and the emissions port unless "
+                      "evaluate_emissions is false");
   }
   Runner runner(mission_name, profile, ports, options);
   return runner.Run();

@@ -26,6 +26,10 @@
 // (F_n + R_n); converged when |residual_n| <= tolerance (the trajectory of iteration n is the
 // result, its take-off fuel equals burn + reserve within the tolerance).
 //
+// Limits (AUM <= MTOW, take-off fuel <= usable, power margin >= 0) are checked on the final
+// trajectory; a mass limit is exceeded only beyond 2 x tolerance x take-off fuel, the accuracy
+// to which the fixed point determines the take-off fuel (CheckLimits).
+//
 // Emissions do not feed back: evaluated once on the converged trajectory, every segment x every
 // calibration, batched, all requests submitted before any is awaited.
 //
@@ -86,6 +90,9 @@ struct MissionRunOptions {
   AircraftLimits aircraft;
   double isa_deviation_K = 0.0;  // passed to every port
   std::vector<std::string> calibrations = DefaultCalibrations();
+  /// false: no emissions stage and no mean point (CO2, H2O, NOx, the FOCA comparison stay 0;
+  /// the emissions port may be null). For studies that need only fuel and range (payload-range).
+  bool evaluate_emissions = true;
   /// Take-off fuel of the first iteration; absent: the FOCA guess (each segment at its idle
   /// power or at `foca_guess_power_fraction` of the FOCA maximum power per engine).
   std::optional<double> initial_takeoff_fuel_kg;
@@ -114,6 +121,7 @@ EngineQuery MakeEngineQuery(const Segment& segment, double shaft_power_W, double
 /// (non-convergence, infeasibility, port failure are results); throws hector::ConfigError for
 /// invalid options or missing ports. The caller fills result.provenance models/strings/services
 /// afterwards (the runner fills schedule, tolerance, wall and stage times, port counters).
+/// `ports.emissions` may be null when options.evaluate_emissions is false.
 MissionResult RunMission(const std::string& mission_name, const MissionProfile& profile,
                          const MissionPorts& ports, const MissionRunOptions& options);
 
