@@ -8,7 +8,8 @@ add_library(hector_mission_core STATIC
   src/segmenter.cpp
   src/mission_runner.cpp
   src/level_flight.cpp
-  src/performance.cpp)
+  src/performance.cpp
+  src/payload_range.cpp)
 target_include_directories(hector_mission_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hector_mission_core PUBLIC hector_common hector::geographiclib)
 hector_target_warnings(hector_mission_core)
