@@ -26,6 +26,7 @@ int Main(int argc, char** argv) {
   cli::AddTopicCommand(app, flags, run);
   cli::AddRunCommand(app, flags, run);
   cli::AddPerformanceCommand(app, run);
+  cli::AddPayloadRangeCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -33,3 +33,14 @@ hector_gtest(performance_test unit SOURCES performance_test.cpp LIBS hector_miss
 hector_gtest(cli_performance_test unit TIMEOUT 120 SOURCES cli_performance_test.cpp
              LIBS nlohmann_json::nlohmann_json)
 add_dependencies(cli_performance_test hector)
+
+# The payload-range study (issue 14 item 3) against fake ports with an analytic fuel flow.
+hector_gtest(payload_range_test unit SOURCES payload_range_test.cpp LIBS hector_mission_core)
+hector_gtest(cli_payload_range_test unit TIMEOUT 60 SOURCES cli_payload_range_test.cpp)
+add_dependencies(cli_payload_range_test hector)
+# The study on the real models (tests/validation/payload_range): the corners of both mass models
+# and one point's mission re-run by `hector run`.
+hector_gtest(payload_range_validation_test validation TIMEOUT 900
+             SOURCES ${PROJECT_SOURCE_DIR}/tests/validation/payload_range/payload_range_validation_test.cpp
+             LIBS nlohmann_json::nlohmann_json)
+add_dependencies(payload_range_validation_test hector)

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "hector/mission/mission_result.hpp"
+#include "hector/mission/payload_range.hpp"
 #include "hector/mission/performance.hpp"
 
 namespace hector::mission {
@@ -59,6 +60,14 @@ std::vector<std::filesystem::path> WritePlots(const MissionResult& result,
 /// only; plus their data and gnuplot script. Returns the image paths; throws hector::ModelError as
 /// WritePlots does.
 std::vector<std::filesystem::path> WritePerformancePlots(const std::vector<PerformanceCurve>& curves,
+                                                         const std::filesystem::path& dir,
+                                                         const PlotOptions& options = {});
+
+/// The payload-range diagram into `dir` (paper fig. 9 style): payload versus range, one line per
+/// study (converged points), its corners marked and named (zero payload, fuel capacity, maximum
+/// payload); plus its data and gnuplot script. Returns the image path (payload_range.svg);
+/// throws hector::ModelError as WritePlots does.
+std::vector<std::filesystem::path> WritePayloadRangePlot(const std::vector<PayloadRange>& studies,
                                                          const std::filesystem::path& dir,
                                                          const PlotOptions& options = {});
 
