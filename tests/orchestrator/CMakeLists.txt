@@ -44,3 +44,5 @@ hector_gtest(payload_range_validation_test validation TIMEOUT 900
              SOURCES ${PROJECT_SOURCE_DIR}/tests/validation/payload_range/payload_range_validation_test.cpp
              LIBS nlohmann_json::nlohmann_json)
 add_dependencies(payload_range_validation_test hector)
+# The mission document writer (the study's missions) against the loader.
+hector_gtest(mission_writer_test unit SOURCES mission_writer_test.cpp LIBS hector_mission_config)

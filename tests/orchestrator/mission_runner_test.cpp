@@ -595,5 +595,28 @@ TEST(MissionRunner, PatmProfileWithFakePortsConvergesOverEverySegment) {
   }
 }
 
+// evaluate_emissions = false (fuel-only studies): no emissions request, no emissions port needed,
+// the same fuel as with emissions, inventories left at zero.
+TEST(MissionRunner, WithoutEmissionsTheFuelIsTheSame) {
+  const auto profile = StandardProfile();
+  FakePorts with;
+  const auto a = RunMission("m", profile, with.ports(), BaseOptions());
+  ASSERT_TRUE(a.converged) << a.message;
+  FakePorts without;
+  auto opt = BaseOptions();
+  opt.evaluate_emissions = false;
+  const auto b = RunMission("m", profile, {&without.trim, &without.engine, nullptr}, opt);
+  ASSERT_TRUE(b.converged) << b.message;
+  EXPECT_EQ(b.fuel_burn_kg, a.fuel_burn_kg);
+  EXPECT_EQ(b.iterations, a.iterations);
+  EXPECT_EQ(b.co2_kg, 0.0);
+  EXPECT_TRUE(b.nox_kg.empty());
+  EXPECT_EQ(without.emissions.Counters().requests, 0u);
+  EXPECT_GT(with.emissions.Counters().requests, 0u);
+  // Still required when emissions are evaluated.
+  EXPECT_THROW(RunMission("m", profile, {&without.trim, &without.engine, nullptr}, BaseOptions()),
+               ConfigError);
+}
+
 }  // namespace
 }  // namespace hector::mission
