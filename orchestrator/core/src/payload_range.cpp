@@ -303,8 +303,9 @@ class Study {
     bool ok = false;
     double g0 = g(p0, &ok);
     if (!ok) return std::nullopt;
+    if (solved) return p0;
     double p1 = std::clamp(p0 - g0, 0.0, p_top);
-    if (p1 == p0) p1 = p0 - 1.0;
+    if (p1 == p0) p1 = std::max(0.0, p0 - 1.0);
     for (int it = 0; it < req_.max_secant_iterations; ++it) {
       const double g1 = g(p1, &ok);
       if (!ok) return std::nullopt;

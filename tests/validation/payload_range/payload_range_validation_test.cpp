@@ -14,6 +14,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "process.hpp"
@@ -54,7 +55,7 @@ double MeanSlope_km_per_kg(const nlohmann::json& study, const std::string& limit
 
 TEST(PayloadRangeValidation, FuelCapacityCornerOnlyWithTheBuildUp) {
   const auto dir = MakeTempDir();
-  const auto fm = Study(dir, "flight-manual", {"--payload-step-kg", "200"});
+  const auto fm = Study(dir, "flight-manual", {"--payload-step-kg", "200", "--plots", dir + "/plots"});
   const auto paper = Study(dir, "paper", {});
   for (const auto* s : {&fm, &paper}) {
     ASSERT_TRUE((*s)["converged"].get<bool>()) << (*s)["message"];
@@ -91,6 +92,13 @@ TEST(PayloadRangeValidation, FuelCapacityCornerOnlyWithTheBuildUp) {
     EXPECT_EQ(p["limited_by"], payload <= corner ? "fuel_capacity" : "mtow") << payload;
   }
   EXPECT_EQ(corners, 1);
+  // The diagram, its corners named.
+  std::ifstream svg(dir + "/plots/payload_range.svg");
+  ASSERT_TRUE(svg) << "no payload_range.svg";
+  const std::string text((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+  for (const char* c : {"fuel_capacity", "max_payload", "zero_payload"}) {
+    EXPECT_NE(text.find(c), std::string::npos) << c;
+  }
   // A kg of payload off costs more range on the MTOW line (it becomes fuel) than on the tank line.
   const double tank = MeanSlope_km_per_kg(fm, "fuel_capacity");
   const double mtow = MeanSlope_km_per_kg(fm, "mtow");
