@@ -18,7 +18,9 @@
 // the wrong D (status not_converged by design, never reported as a result). Re-running the
 // point's mission as an ordinary mission (`hector run` on the document the study writes, reserve
 // fixed at the study's reserve) converges to the same take-off fuel from the loop's own guess.
-// Emissions are not evaluated (MissionRunOptions::evaluate_emissions = false).
+// Emissions are not evaluated (MissionRunOptions::evaluate_emissions = false). The passes use the
+// sequential schedule: the parallel schedule's first iteration takes its AUM from the FOCA guess
+// rates, so a single parallel pass would not be the mission at take-off fuel F.
 //
 // Corners (always added to the payload list): zero payload; the fuel-capacity corner at payload
 // MTOW - OW - usable fuel when that is > 0 (only then does the diagram have a fuel-capacity
