@@ -110,6 +110,12 @@ int Run(const PayloadRangeArgs& args) {
     std::fprintf(stderr, "%s: --reserve-kg %g violates: reserve >= 0 kg\n", kName, args.reserve_kg);
     return kExitUsage;
   }
+  const mission::PayloadRangeRequest defaults;
+  if (!(args.cruise_altitude_m > defaults.hover_height_agl_m)) {
+    std::fprintf(stderr, "%s: --cruise-altitude-m %g violates: above the %g m hover height\n", kName,
+                 args.cruise_altitude_m, defaults.hover_height_agl_m);
+    return kExitUsage;
+  }
   if (!(args.cruise_time_step_s > 0.0 && args.cruise_time_step_s <= 600.0)) {
     std::fprintf(stderr, "%s: --cruise-time-step-s %g violates: 0 < step <= 600 s\n", kName,
                  args.cruise_time_step_s);

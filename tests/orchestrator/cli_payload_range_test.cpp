@@ -34,6 +34,16 @@ TEST(CliPayloadRange, BadPayloadListNamesTheItem) {
   EXPECT_NE(r.err.find("excludes"), std::string::npos) << r.err;
 }
 
+TEST(CliPayloadRange, BadStudySettingsNameTheFlag) {
+  auto r = PayloadRange({"--cruise-altitude-m", "2", "--in-process"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--cruise-altitude-m 2 violates: above the 3 m hover height"), std::string::npos)
+      << r.err;
+  r = PayloadRange({"--reserve-kg", "-1", "--in-process"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--reserve-kg -1 violates: reserve >= 0 kg"), std::string::npos) << r.err;
+}
+
 TEST(CliPayloadRange, ServicesPathNotBuiltYet) {
   const auto r = PayloadRange({});
   EXPECT_EQ(r.exit_code, 2);
