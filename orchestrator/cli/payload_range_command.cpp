@@ -112,8 +112,8 @@ int Run(const PayloadRangeArgs& args) {
   }
   const mission::PayloadRangeRequest defaults;
   if (!(args.cruise_altitude_m > defaults.hover_height_agl_m)) {
-    std::fprintf(stderr, "%s: --cruise-altitude-m %g violates: above the %g m hover height\n", kName,
-                 args.cruise_altitude_m, defaults.hover_height_agl_m);
+    std::fprintf(stderr, "%s: --cruise-altitude-m %g violates: above the %g m hover height\n",
+                 kName, args.cruise_altitude_m, defaults.hover_height_agl_m);
     return kExitUsage;
   }
   if (!(args.cruise_time_step_s > 0.0 && args.cruise_time_step_s <= 600.0)) {
@@ -128,7 +128,8 @@ int Run(const PayloadRangeArgs& args) {
   const auto* adoc = dynamic_cast<const doc::Aircraft*>(adoc_loaded.message.get());
   if (!adoc_loaded.ok() || adoc == nullptr) {
     if (adoc_loaded.ok()) {
-      std::fprintf(stderr, "%s:1:1: proto-message: a payload-range study needs an aircraft document\n",
+      std::fprintf(stderr,
+                   "%s:1:1: proto-message: a payload-range study needs an aircraft document\n",
                    args.aircraft.c_str());
     }
     return kExitInvalid;
@@ -143,19 +144,24 @@ int Run(const PayloadRangeArgs& args) {
   const auto ow = config::MassModelOperatingMass_kg(*adoc, args.mass_model);
   if (!ow) {
     std::fprintf(stderr, "%s: --mass-model '%s' violates: a mass model of %s (%s)\n", kName,
-                 args.mass_model.c_str(), args.aircraft.c_str(), config::MassModelNames(*adoc).c_str());
+                 args.mass_model.c_str(), args.aircraft.c_str(),
+                 config::MassModelNames(*adoc).c_str());
     return kExitUsage;
   }
   auto loaded = trim::LoadAircraftModel(args.aircraft);
   for (const auto& d : loaded.diagnostics) std::fprintf(stderr, "%s\n", d.ToString().c_str());
   if (!loaded.aircraft) return kExitInvalid;
   if (adoc->powerplant().engine().empty()) {
-    std::fprintf(stderr, "%s: field powerplant.engine violates: a payload-range study needs the engine document\n",
-                 args.aircraft.c_str());
+    std::fprintf(
+        stderr,
+        "%s: field powerplant.engine violates: a payload-range study needs the engine document\n",
+        args.aircraft.c_str());
     return kExitInvalid;
   }
   const std::string engine_path =
-      (fs::path(args.aircraft).parent_path() / adoc->powerplant().engine()).lexically_normal().string();
+      (fs::path(args.aircraft).parent_path() / adoc->powerplant().engine())
+          .lexically_normal()
+          .string();
   auto engine = engine::LoadEngineModel(engine_path);
   for (const auto& d : engine.diagnostics) std::fprintf(stderr, "%s\n", d.ToString().c_str());
   if (!engine.engine) return kExitInvalid;
@@ -168,8 +174,8 @@ int Run(const PayloadRangeArgs& args) {
   v1::ModelRef eref;
   eref.kind("engine");
   eref.name(engine.engine->definition.name);
-  auto engine_port =
-      job::MakeInProcessEnginePort(std::make_shared<const engine::EngineModel>(*engine.engine), eref);
+  auto engine_port = job::MakeInProcessEnginePort(
+      std::make_shared<const engine::EngineModel>(*engine.engine), eref);
 
   mission::PayloadRangeRequest rq;
   rq.mass_model = args.mass_model;
@@ -194,12 +200,13 @@ int Run(const PayloadRangeArgs& args) {
   }
 
   const mission::MissionPorts ports{trim_port.get(), engine_port.get(), nullptr};
-  const auto study = mission::RunPayloadRange(ports, rq, [](const mission::PayloadRangeProgress& p) {
-    if (p.point_done) {
-      std::fprintf(stderr, "%s: point %d/%d done (payload %g kg)\n", kName, p.point, p.point_count,
-                   p.payload_kg);
-    }
-  });
+  const auto study =
+      mission::RunPayloadRange(ports, rq, [](const mission::PayloadRangeProgress& p) {
+        if (p.point_done) {
+          std::fprintf(stderr, "%s: point %d/%d done (payload %g kg)\n", kName, p.point,
+                       p.point_count, p.payload_kg);
+        }
+      });
 
   // The missions, as documents `hector run` accepts.
   std::string missions_dir = args.missions_dir;
@@ -218,17 +225,20 @@ int Run(const PayloadRangeArgs& args) {
       if (p.mission.tasks.empty()) continue;
       mission::MissionDocumentInfo info;
       info.aircraft = aircraft_rel.empty() ? fs::absolute(args.aircraft).string() : aircraft_rel;
-      info.description = "payload-range point: payload " + Fixed(p.payload_kg, 3) + " kg, take-off fuel " +
-                         Fixed(p.fuel_kg, 3) + " kg (" + p.limited_by + "), mass model " + args.mass_model;
-      info.provenance = {{"hector payload-range", "built by the study (issue 14 item 3); " +
-                                                      std::string(p.converged ? "converged" : "NOT converged: ") +
-                                                      (p.converged ? "" : p.reason)}};
-      info.comments = {"Written by `hector payload-range` (" + std::string(Version()) + "): one point of the",
-                       "payload-range study, a mission like any other (`hector run FILE --in-process`).",
-                       "Climb at Vbe " + Fixed(p.climb_speed_kt, 3) + " kt, cruise at Vbr " +
-                           Fixed(p.cruise_speed_kt, 3) + " kt of the mean AUM " +
-                           Fixed(p.mean_aum_kg, 3) + " kg; range " + Fixed(p.range_km, 4) + " km, burn " +
-                           Fixed(p.fuel_burn_kg, 4) + " kg."};
+      info.description = "payload-range point: payload " + Fixed(p.payload_kg, 3) +
+                         " kg, take-off fuel " + Fixed(p.fuel_kg, 3) + " kg (" + p.limited_by +
+                         "), mass model " + args.mass_model;
+      info.provenance = {
+          {"hector payload-range", "built by the study (issue 14 item 3); " +
+                                       std::string(p.converged ? "converged" : "NOT converged: ") +
+                                       (p.converged ? "" : p.reason)}};
+      info.comments = {
+          "Written by `hector payload-range` (" + std::string(Version()) + "): one point of the",
+          "payload-range study, a mission like any other (`hector run FILE --in-process`).",
+          "Climb at Vbe " + Fixed(p.climb_speed_kt, 3) + " kt, cruise at Vbr " +
+              Fixed(p.cruise_speed_kt, 3) + " kt of the mean AUM " + Fixed(p.mean_aum_kg, 3) +
+              " kg; range " + Fixed(p.range_km, 4) + " km, burn " + Fixed(p.fuel_burn_kg, 4) +
+              " kg."};
       const fs::path file = fs::path(missions_dir) / (p.mission.name + ".textproto");
       try {
         mission::WriteTextFile(file, mission::FormatMissionDocument(p.mission, info));
@@ -241,20 +251,25 @@ int Run(const PayloadRangeArgs& args) {
   }
 
   // Table.
-  std::printf("payload-range, mass model %s: OW %.1f kg, MTOW %.1f kg, usable fuel %.1f kg, reserve %.1f kg\n",
-              study.mass_model.c_str(), study.operating_mass_kg, study.max_takeoff_mass_kg,
-              study.usable_fuel_kg, study.reserve_kg);
-  std::printf("%10s %9s %9s %9s %8s %9s %8s %-13s %-13s %4s %s\n", "payload_kg", "fuel_kg", "TOM_kg",
-              "range_km", "Vbr_kt", "burn_kg", "time_s", "limited_by", "corner", "its", "converged");
+  std::printf(
+      "payload-range, mass model %s: OW %.1f kg, MTOW %.1f kg, usable fuel %.1f kg, reserve %.1f "
+      "kg\n",
+      study.mass_model.c_str(), study.operating_mass_kg, study.max_takeoff_mass_kg,
+      study.usable_fuel_kg, study.reserve_kg);
+  std::printf("%10s %9s %9s %9s %8s %9s %8s %-13s %-13s %4s %s\n", "payload_kg", "fuel_kg",
+              "TOM_kg", "range_km", "Vbr_kt", "burn_kg", "time_s", "limited_by", "corner", "its",
+              "converged");
   for (const auto& p : study.points) {
     std::printf("%10.2f %9.2f %9.2f %9.2f %8.2f %9.3f %8.0f %-13s %-13s %4d %s\n", p.payload_kg,
-                p.fuel_kg, p.takeoff_mass_kg, p.range_km, p.cruise_speed_kt, p.fuel_burn_kg, p.time_s,
-                p.limited_by.c_str(), p.corner.empty() ? "-" : p.corner.c_str(), p.secant_iterations,
-                p.converged ? "yes" : ("no: " + p.reason).c_str());
+                p.fuel_kg, p.takeoff_mass_kg, p.range_km, p.cruise_speed_kt, p.fuel_burn_kg,
+                p.time_s, p.limited_by.c_str(), p.corner.empty() ? "-" : p.corner.c_str(),
+                p.secant_iterations, p.converged ? "yes" : ("no: " + p.reason).c_str());
   }
-  std::printf("max payload %.2f kg, max range %.2f km; %s; %d missions, %d trim and %d engine points, %.2f s\n",
-              study.max_payload_kg, study.max_range_km, study.message.c_str(), study.missions,
-              study.trim_points, study.engine_points, study.wall_time_s);
+  std::printf(
+      "max payload %.2f kg, max range %.2f km; %s; %d missions, %d trim and %d engine points, %.2f "
+      "s\n",
+      study.max_payload_kg, study.max_range_km, study.message.c_str(), study.missions,
+      study.trim_points, study.engine_points, study.wall_time_s);
 
   nlohmann::ordered_json out;
   out["mass_model"] = study.mass_model;
@@ -265,9 +280,11 @@ int Run(const PayloadRangeArgs& args) {
   out["cruise_altitude_m"] = rq.cruise_altitude_agl_m;
   out["points"] = nlohmann::ordered_json::array();
   std::ostringstream csv;
-  csv << "payload_kg,fuel_kg,takeoff_mass_kg,range_km,cruise_speed_kt,fuel_burn_kg,time_s,limited_by,"
+  csv << "payload_kg,fuel_kg,takeoff_mass_kg,range_km,cruise_speed_kt,fuel_burn_kg,time_s,limited_"
+         "by,"
          "corner,converged,secant_iterations,residual,mean_aum_kg,segments\n";
-  const fs::path json_dir = args.json_path.empty() ? fs::path(".") : fs::path(args.json_path).parent_path();
+  const fs::path json_dir =
+      args.json_path.empty() ? fs::path(".") : fs::path(args.json_path).parent_path();
   for (std::size_t i = 0; i < study.points.size(); ++i) {
     const auto& p = study.points[i];
     nlohmann::ordered_json q = {{"payload_kg", p.payload_kg},
@@ -295,9 +312,9 @@ int Run(const PayloadRangeArgs& args) {
     }
     out["points"].push_back(q);
     csv << p.payload_kg << "," << p.fuel_kg << "," << p.takeoff_mass_kg << "," << p.range_km << ","
-        << p.cruise_speed_kt << "," << p.fuel_burn_kg << "," << p.time_s << "," << p.limited_by << ","
-        << p.corner << "," << (p.converged ? 1 : 0) << "," << p.secant_iterations << "," << p.residual
-        << "," << p.mean_aum_kg << "," << p.segments << "\n";
+        << p.cruise_speed_kt << "," << p.fuel_burn_kg << "," << p.time_s << "," << p.limited_by
+        << "," << p.corner << "," << (p.converged ? 1 : 0) << "," << p.secant_iterations << ","
+        << p.residual << "," << p.mean_aum_kg << "," << p.segments << "\n";
   }
   out["max_payload_kg"] = study.max_payload_kg;
   out["max_range_km"] = study.max_range_km;
@@ -351,24 +368,31 @@ int Run(const PayloadRangeArgs& args) {
 void AddPayloadRangeCommand(CLI::App& app, std::function<int()>& run) {
   auto args = std::make_shared<PayloadRangeArgs>();
   auto* cmd = app.add_subcommand(
-      "payload-range", "payload-range diagram: each point a mission burning the take-off fuel less the reserve");
-  cmd->add_option("--aircraft", args->aircraft, "aircraft document (its mass block and powerplant.engine)")
+      "payload-range",
+      "payload-range diagram: each point a mission burning the take-off fuel less the reserve");
+  cmd->add_option("--aircraft", args->aircraft,
+                  "aircraft document (its mass block and powerplant.engine)")
       ->required();
-  cmd->add_option("--mass-model", args->mass_model, "mass model of the aircraft's mass block (paper | flight-manual)")
+  cmd->add_option("--mass-model", args->mass_model,
+                  "mass model of the aircraft's mass block (paper | flight-manual)")
       ->capture_default_str();
-  auto* list = cmd->add_option("--payload-kg", args->payload_kg,
-                               "payloads, kg (comma-separated; default 11 from 0 to the maximum payload)");
+  auto* list =
+      cmd->add_option("--payload-kg", args->payload_kg,
+                      "payloads, kg (comma-separated; default 11 from 0 to the maximum payload)");
   auto* step = cmd->add_option("--payload-step-kg", args->payload_step_kg,
                                "payloads every S kg from 0 below the maximum payload");
   list->excludes(step);
   step->excludes(list);
-  cmd->add_option("--cruise-altitude-m", args->cruise_altitude_m, "cruise altitude above the take-off point, m")
+  cmd->add_option("--cruise-altitude-m", args->cruise_altitude_m,
+                  "cruise altitude above the take-off point, m")
       ->capture_default_str();
-  cmd->add_option("--reserve-kg", args->reserve_kg, "fixed fuel reserve, kg")->capture_default_str();
+  cmd->add_option("--reserve-kg", args->reserve_kg, "fixed fuel reserve, kg")
+      ->capture_default_str();
   cmd->add_option("--cruise-time-step-s", args->cruise_time_step_s,
                   "segment length of the cruise leg, s (written into each mission)")
       ->capture_default_str();
-  cmd->add_option("--json", args->json_path, "write the study as JSON (missions beside it unless --missions)");
+  cmd->add_option("--json", args->json_path,
+                  "write the study as JSON (missions beside it unless --missions)");
   cmd->add_option("--csv", args->csv_path, "write one row per point as CSV");
   cmd->add_option("--plots", args->plots_dir, "write the payload-range diagram (gnuplot SVG) here");
   cmd->add_option("--missions", args->missions_dir, "write each point's mission document here");

@@ -37,7 +37,8 @@ TEST(CliPayloadRange, BadPayloadListNamesTheItem) {
 TEST(CliPayloadRange, BadStudySettingsNameTheFlag) {
   auto r = PayloadRange({"--cruise-altitude-m", "2", "--in-process"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--cruise-altitude-m 2 violates: above the 3 m hover height"), std::string::npos)
+  EXPECT_NE(r.err.find("--cruise-altitude-m 2 violates: above the 3 m hover height"),
+            std::string::npos)
       << r.err;
   r = PayloadRange({"--reserve-kg", "-1", "--in-process"});
   EXPECT_EQ(r.exit_code, 2);

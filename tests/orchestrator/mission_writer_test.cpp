@@ -1,12 +1,12 @@
 // FormatMissionDocument is the inverse of the mission loader: PATM and LEM (every task kind they
 // use, the loiter racetrack included) written and read back give the same mission, bit for bit
 // in the segmented profile; a task's own time step and the mass model survive the round trip.
+#include "hector/mission/mission_writer.hpp"
+
 #include <gtest/gtest.h>
 
 #include "hector/common/errors.hpp"
-
 #include "hector/mission/mission_loader.hpp"
-#include "hector/mission/mission_writer.hpp"
 #include "hector/mission/segmenter.hpp"
 #include "process.hpp"
 

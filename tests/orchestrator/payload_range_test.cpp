@@ -10,13 +10,14 @@
 //    corner at payload MTOW - OW - usable = 647 kg with F = usable and take-off mass = MTOW;
 //  - the maximum payload is the payload whose shortest mission burns all its fuel;
 //  - a payload above it is a result with its reason; a bad request throws.
+#include "hector/mission/payload_range.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <future>
 
 #include "hector/common/errors.hpp"
-#include "hector/mission/payload_range.hpp"
 #include "hector/mission/segmenter.hpp"
 
 namespace hector::mission {
@@ -31,7 +32,8 @@ struct Model {
   double w0_kg_per_s = 0.004;
   double k_kg_per_J = 8.0e-8;
   double P(double v, double m) const {
-    return c0_W + ci_W_m_per_s * (m / m0_kg) * (m / m0_kg) / std::sqrt(v * v + vh_m_per_s * vh_m_per_s) +
+    return c0_W +
+           ci_W_m_per_s * (m / m0_kg) * (m / m0_kg) / std::sqrt(v * v + vh_m_per_s * vh_m_per_s) +
            c_W_s3_per_m3 * v * v * v;
   }
 };

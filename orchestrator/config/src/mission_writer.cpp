@@ -73,7 +73,9 @@ struct TaskWriter {
     e->set_target_altitude_agl_m(x.target_altitude_agl_m);
     e->set_rate_m_per_s(x.rate_m_per_s);
   }
-  void operator()(const LandingTask& x) const { t->mutable_landing()->set_duration_s(x.duration_s); }
+  void operator()(const LandingTask& x) const {
+    t->mutable_landing()->set_duration_s(x.duration_s);
+  }
   void operator()(const PayloadChangeTask& x) const {
     auto* e = t->mutable_payload_change();
     e->set_delta_kg(x.delta_kg);
@@ -112,9 +114,15 @@ std::string FormatMissionDocument(const Mission& m, const MissionDocumentInfo& i
   df->set_vertical_rate_m_per_s(m.defaults.vertical_rate_m_per_s);
   df->set_turn_rate_deg_per_s(m.defaults.turn_rate_deg_per_s);
   switch (m.reserve.kind) {
-    case ReservePolicy::Kind::kFixed: d.mutable_reserve()->set_fixed_kg(m.reserve.value); break;
-    case ReservePolicy::Kind::kTime: d.mutable_reserve()->set_time_s(m.reserve.value); break;
-    case ReservePolicy::Kind::kFraction: d.mutable_reserve()->set_fraction(m.reserve.value); break;
+    case ReservePolicy::Kind::kFixed:
+      d.mutable_reserve()->set_fixed_kg(m.reserve.value);
+      break;
+    case ReservePolicy::Kind::kTime:
+      d.mutable_reserve()->set_time_s(m.reserve.value);
+      break;
+    case ReservePolicy::Kind::kFraction:
+      d.mutable_reserve()->set_fraction(m.reserve.value);
+      break;
   }
   d.set_initial_payload_kg(m.initial_payload_kg);
   SetWaypoint(m.origin, d.mutable_origin());

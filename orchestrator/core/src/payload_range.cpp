@@ -35,9 +35,9 @@ std::string Num(double v, int precision = 6) {
 
 /// One pass of the mission loop at take-off fuel F (payload_range.hpp).
 struct Pass {
-  bool ok = false;          // the mission ran (converged or not); false: infeasible or failed
-  std::string reason;       // why not ok
-  double g_kg = 0.0;        // burn + reserve - F
+  bool ok = false;     // the mission ran (converged or not); false: infeasible or failed
+  std::string reason;  // why not ok
+  double g_kg = 0.0;   // burn + reserve - F
   MissionResult result;
   Mission mission;
 };
@@ -142,7 +142,7 @@ class Study {
 
  private:
   struct Speeds {
-    SpeedOptimum vbr;  // cruise (value: specific range km/kg)
+    SpeedOptimum vbr;     // cruise (value: specific range km/kg)
     double vbe_kt = 0.0;  // climb
   };
 
@@ -277,7 +277,7 @@ class Study {
       return std::nullopt;
     }
     // g(P) = burn + reserve - F of the shortest mission at payload P (kg); dg/dP is about 1.
-    double scale = 1.0;  // burn + reserve of the last evaluation, for the relative test
+    double scale = 1.0;   // burn + reserve of the last evaluation, for the relative test
     bool solved = false;  // the last evaluation is a solution (Solved)
     auto g = [&](double payload, bool* ok) {
       const double fuel = PayloadRangeFuel_kg(req_, payload);
@@ -299,7 +299,7 @@ class Study {
       return p.g_kg - Target_kg(fuel);
     };
     const double p_top = top * (1.0 - 1e-9);  // F > reserve
-    double p0 = 0.9 * top;  // 10 % of the mass margin as fuel
+    double p0 = 0.9 * top;                    // 10 % of the mass margin as fuel
     bool ok = false;
     double g0 = g(p0, &ok);
     if (!ok) return std::nullopt;
@@ -401,9 +401,10 @@ class Study {
     double d1 = d_min + (Target_kg(pt.fuel_kg) - p0.g_kg) * vbr->vbr.value * 1000.0;
     int cruise_segments = 1;
     try {
-      const double t = CruiseDuration_s(
-          BuildPayloadRangeMission(req_, payload, Mps(vbr->vbe_kt), Mps(vbr->vbr.airspeed_kt), d1, "x"));
-      cruise_segments = std::max(1, static_cast<int>(std::ceil(t / req_.cruise_time_step_s - 1e-9)));
+      const double t = CruiseDuration_s(BuildPayloadRangeMission(
+          req_, payload, Mps(vbr->vbe_kt), Mps(vbr->vbr.airspeed_kt), d1, "x"));
+      cruise_segments =
+          std::max(1, static_cast<int>(std::ceil(t / req_.cruise_time_step_s - 1e-9)));
     } catch (const std::exception&) {
       // The pass below reports the geometry error.
     }
@@ -435,9 +436,9 @@ class Study {
       d1 = std::max(d_min, d1 - (p0.g_kg - Target_kg(pt.fuel_kg)) / slope);
       if (it == req_.max_secant_iterations) {
         accept(p0, it + 1);
-        pt.reason = "the secant on cruise distance did not reach " + Num(req_.tolerance) +
-                    " in " + std::to_string(req_.max_secant_iterations) +
-                    " iterations (residual " + Num(pt.residual, 3) + ")";
+        pt.reason = "the secant on cruise distance did not reach " + Num(req_.tolerance) + " in " +
+                    std::to_string(req_.max_secant_iterations) + " iterations (residual " +
+                    Num(pt.residual, 3) + ")";
       }
     }
     return finish();
@@ -525,14 +526,15 @@ Mission BuildPayloadRangeMission(const PayloadRangeRequest& r, double payload_kg
   m.initial_payload_kg = payload_kg;
   m.reserve = {ReservePolicy::Kind::kFixed, r.reserve_kg};
   m.mass_model = r.mass_model;
-  const auto end = SolveDirect({r.origin.latitude_deg, r.origin.longitude_deg}, r.course_deg,
-                               cruise_distance_m);
-  const Waypoint destination{"destination", end.position.latitude_deg,
-                             end.position.longitude_deg, r.origin.ground_elevation_m};
+  const auto end =
+      SolveDirect({r.origin.latitude_deg, r.origin.longitude_deg}, r.course_deg, cruise_distance_m);
+  const Waypoint destination{"destination", end.position.latitude_deg, end.position.longitude_deg,
+                             r.origin.ground_elevation_m};
   auto add = [&m](std::string label, TaskData data, double dt = 0.0) {
     m.tasks.push_back({std::move(label), std::move(data), dt});
   };
-  if (r.start_idle_s > 0.0) add("start-up idle", GroundIdleTask{r.start_idle_s, r.idle_power_fraction});
+  if (r.start_idle_s > 0.0)
+    add("start-up idle", GroundIdleTask{r.start_idle_s, r.idle_power_fraction});
   add("lift-off", VerticalClimbTask{r.hover_height_agl_m, r.defaults.vertical_rate_m_per_s});
   if (r.takeoff_hover_s > 0.0) {
     add("take-off hover", HoverTask{r.takeoff_hover_s, r.hover_height_agl_m, true});
@@ -544,7 +546,8 @@ Mission BuildPayloadRangeMission(const PayloadRangeRequest& r, double payload_kg
     add("approach hover", HoverTask{r.approach_hover_s, r.hover_height_agl_m, true});
   }
   add("landing", LandingTask{r.landing_s});
-  if (r.end_idle_s > 0.0) add("shut-down idle", GroundIdleTask{r.end_idle_s, r.idle_power_fraction});
+  if (r.end_idle_s > 0.0)
+    add("shut-down idle", GroundIdleTask{r.end_idle_s, r.idle_power_fraction});
   return m;
 }
 

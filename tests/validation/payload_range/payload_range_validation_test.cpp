@@ -27,9 +27,10 @@ using namespace std::chrono_literals;
 nlohmann::json Study(const std::string& dir, const std::string& mass_model,
                      std::vector<std::string> extra) {
   const std::string json = dir + "/" + mass_model + ".json";
-  std::vector<std::string> argv = {BinPath("hector"), "payload-range", "--aircraft",
-                                   SourcePath("data/aircraft/bo105.textproto"), "--mass-model",
-                                   mass_model, "--json", json, "--in-process"};
+  std::vector<std::string> argv = {
+      BinPath("hector"), "payload-range", "--aircraft", SourcePath("data/aircraft/bo105.textproto"),
+      "--mass-model",    mass_model,      "--json",     json,
+      "--in-process"};
   argv.insert(argv.end(), extra.begin(), extra.end());
   const auto r = RunCommand(argv, 600s);
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
@@ -55,15 +56,16 @@ double MeanSlope_km_per_kg(const nlohmann::json& study, const std::string& limit
 
 TEST(PayloadRangeValidation, FuelCapacityCornerOnlyWithTheBuildUp) {
   const auto dir = MakeTempDir();
-  const auto fm = Study(dir, "flight-manual", {"--payload-step-kg", "200", "--plots", dir + "/plots"});
+  const auto fm =
+      Study(dir, "flight-manual", {"--payload-step-kg", "200", "--plots", dir + "/plots"});
   const auto paper = Study(dir, "paper", {});
   for (const auto* s : {&fm, &paper}) {
     ASSERT_TRUE((*s)["converged"].get<bool>()) << (*s)["message"];
     for (const char* k : {"max_payload_kg", "max_range_km"}) ASSERT_TRUE((*s)[k].is_number()) << k;
     double prev_range = 1e30;
     for (const auto& p : (*s)["points"]) {
-      for (const char* k : {"payload_kg", "fuel_kg", "takeoff_mass_kg", "range_km", "cruise_speed_kt",
-                            "fuel_burn_kg", "time_s"}) {
+      for (const char* k : {"payload_kg", "fuel_kg", "takeoff_mass_kg", "range_km",
+                            "cruise_speed_kt", "fuel_burn_kg", "time_s"}) {
         ASSERT_TRUE(p[k].is_number()) << k;
       }
       ASSERT_TRUE(p["converged"].get<bool>()) << p["reason"];
@@ -75,8 +77,8 @@ TEST(PayloadRangeValidation, FuelCapacityCornerOnlyWithTheBuildUp) {
     }
   }
   // The build-up: the corner at MTOW - OW - usable, tank-limited below it, MTOW-limited above.
-  const double corner = fm["max_takeoff_mass_kg"].get<double>() - fm["operating_mass_kg"].get<double>() -
-                        fm["usable_fuel_kg"].get<double>();
+  const double corner = fm["max_takeoff_mass_kg"].get<double>() -
+                        fm["operating_mass_kg"].get<double>() - fm["usable_fuel_kg"].get<double>();
   ASSERT_GT(corner, 0.0);
   ASSERT_TRUE(fm["fuel_capacity_corner_payload_kg"].is_number());
   EXPECT_DOUBLE_EQ(fm["fuel_capacity_corner_payload_kg"].get<double>(), corner);
@@ -127,18 +129,23 @@ TEST(PayloadRangeValidation, PointMissionReRunAsAnOrdinaryMission) {
   const auto v = RunCommand({BinPath("hector"), "validate", mission});
   EXPECT_EQ(v.exit_code, 0) << v.err;
   const std::string out = dir + "/run.json";
-  const auto r = RunCommand({BinPath("hector"), "run", mission, "--in-process", "--quiet", "--json", out}, 600s);
+  const auto r = RunCommand(
+      {BinPath("hector"), "run", mission, "--in-process", "--quiet", "--json", out}, 600s);
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   std::ifstream in(out);
   const auto run = nlohmann::json::parse(in);
-  const double range = (*point)["range_km"], burn = (*point)["fuel_burn_kg"], fuel = (*point)["fuel_kg"];
+  const double range = (*point)["range_km"], burn = (*point)["fuel_burn_kg"],
+               fuel = (*point)["fuel_kg"];
   EXPECT_NEAR(run["range_km"].get<double>(), range, 1e-3 * range);
   EXPECT_NEAR(run["fuel_burn_kg"].get<double>(), burn, 1e-3 * burn);
   EXPECT_NEAR(run["takeoff_fuel_kg"].get<double>(), fuel, 1e-3 * fuel);
-  EXPECT_NEAR(run["takeoff_mass_kg"].get<double>(), (*point)["takeoff_mass_kg"].get<double>(), 1e-3 * fuel);
-  std::printf("study: range %.4f km, burn %.4f kg; hector run: range %.4f km, burn %.4f kg, take-off fuel %.4f kg\n",
-              range, burn, run["range_km"].get<double>(), run["fuel_burn_kg"].get<double>(),
-              run["takeoff_fuel_kg"].get<double>());
+  EXPECT_NEAR(run["takeoff_mass_kg"].get<double>(), (*point)["takeoff_mass_kg"].get<double>(),
+              1e-3 * fuel);
+  std::printf(
+      "study: range %.4f km, burn %.4f kg; hector run: range %.4f km, burn %.4f kg, take-off fuel "
+      "%.4f kg\n",
+      range, burn, run["range_km"].get<double>(), run["fuel_burn_kg"].get<double>(),
+      run["takeoff_fuel_kg"].get<double>());
 }
 
 TEST(PayloadRangeValidation, CoarseCruiseStepMovesTheRangeByLessThanATenthOfAPercent) {
@@ -147,7 +154,8 @@ TEST(PayloadRangeValidation, CoarseCruiseStepMovesTheRangeByLessThanATenthOfAPer
   const auto coarse = Study(dir + "", "flight-manual", {"--payload-kg", "0"});
   const auto fine_dir = dir + "/fine";
   std::filesystem::create_directories(fine_dir);
-  const auto fine = Study(fine_dir, "flight-manual", {"--payload-kg", "0", "--cruise-time-step-s", "5"});
+  const auto fine =
+      Study(fine_dir, "flight-manual", {"--payload-kg", "0", "--cruise-time-step-s", "5"});
   ASSERT_EQ(coarse["points"].size(), fine["points"].size());
   for (size_t i = 0; i < coarse["points"].size(); ++i) {
     const double a = coarse["points"][i]["range_km"], b = fine["points"][i]["range_km"];

@@ -2,9 +2,9 @@
 // The payload–range study (issue 14 item 3, methodology §7). Every point is a real mission run by
 // the mission loop (RunMission: time-dependent AUM, the take-off fuel fixed point):
 //   ground idle (5 min, 20 %) -> lift-off to the hover height -> hover IGE -> climbing flight at
-//   Vbe to the cruise altitude -> cruise along a geodesic at the Vbr of the point's mean AUM -> descent to
-//   the hover height (ending over the cruise waypoint) -> approach hover IGE -> landing ->
-//   ground idle (1 min, 20 %), the reserve as given.
+//   Vbe to the cruise altitude -> cruise along a geodesic at the Vbr of the point's mean AUM ->
+//   descent to the hover height (ending over the cruise waypoint) -> approach hover IGE -> landing
+//   -> ground idle (1 min, 20 %), the reserve as given.
 // Take-off fuel F = min(usable capacity, MTOW - OW - payload) ("fuel_capacity" | "mtow" limited).
 // The cruise distance D (origin to the cruise waypoint; = the mission's range) is solved by a
 // secant so that the mission burns F - reserve.
@@ -54,7 +54,7 @@ struct PayloadRangeRequest {
   double payload_step_kg = 0.0;
 
   double cruise_altitude_agl_m = 200.0;
-  double reserve_kg = 0.0;  // fixed reserve (methodology §7: 0 as the paper)
+  double reserve_kg = 0.0;                   // fixed reserve (methodology §7: 0 as the paper)
   Waypoint origin{"origin", 0.0, 0.0, 0.0};  // sea level, ISA by default
   double course_deg = 0.0;                   // true azimuth of the cruise leg
   double isa_deviation_K = 0.0;
@@ -70,8 +70,8 @@ struct PayloadRangeRequest {
   double takeoff_hover_s = 30.0;
   double approach_hover_s = 30.0;
   double landing_s = 2.0;
-  MissionDefaults defaults;  // climb and descent 5 m/s (the paper)
-  double time_step_s = 5.0;         // every element but the cruise leg
+  MissionDefaults defaults;           // climb and descent 5 m/s (the paper)
+  double time_step_s = 5.0;           // every element but the cruise leg
   double cruise_time_step_s = 120.0;  // the cruise leg's own step (TaskElement::time_step_s)
 
   /// The Vbr source: mission::EvaluatePerformanceCurve at the mean AUM (take-off mass - (F -
@@ -79,7 +79,7 @@ struct PayloadRangeRequest {
   std::vector<double> vbr_speed_grid_kt;  // empty: 40:5:140
   double vbr_search_tolerance_kt = 0.05;
 
-  double tolerance = 1.0e-6;      // relative, on the fuel (burn + reserve = F)
+  double tolerance = 1.0e-6;       // relative, on the fuel (burn + reserve = F)
   int max_secant_iterations = 12;  // per point (and for the maximum payload)
   double min_cruise_leg_m = 1.0;   // the shortest mission's cruise leg
 
@@ -100,7 +100,7 @@ struct PayloadRangePoint {
   /// "" | "zero_payload" | "fuel_capacity" | "max_payload" (a point may be one corner).
   std::string corner;
   bool converged = false;
-  std::string reason;  // why not converged; the solution's loop message when converged
+  std::string reason;         // why not converged; the solution's loop message when converged
   int secant_iterations = 0;  // missions run for this point (the fixed passes included)
   double residual = 0.0;      // (burn + reserve - F) / (burn + reserve) of the last mission
   double mean_aum_kg = 0.0;   // the mass Vbr was taken at
@@ -113,7 +113,7 @@ struct PayloadRangePoint {
 
 struct PayloadRangeProgress {
   bool point_done = false;  // a point has just been finished (else: a mission of the search)
-  int point = 0;  // points finished
+  int point = 0;            // points finished
   int point_count = 0;
   int secant_iteration = 0;
   double payload_kg = 0.0;
@@ -127,8 +127,8 @@ struct PayloadRange {
   double usable_fuel_kg = 0.0;
   double reserve_kg = 0.0;
   std::vector<PayloadRangePoint> points;  // by increasing payload
-  double max_payload_kg = 0.0;  // the max-payload corner (0 when it could not be found)
-  double max_range_km = 0.0;    // the largest range among the converged points
+  double max_payload_kg = 0.0;            // the max-payload corner (0 when it could not be found)
+  double max_range_km = 0.0;              // the largest range among the converged points
   /// Payload of the fuel-capacity corner (MTOW - OW - usable); nullopt: the mass model has none.
   std::optional<double> fuel_capacity_corner_payload_kg;
   bool converged = false;  // every point converged
@@ -158,7 +158,8 @@ double PayloadRangeFuel_kg(const PayloadRangeRequest& request, double payload_kg
 
 /// Runs the study. Throws hector::ConfigError for an invalid request or missing trim/engine
 /// ports (the emissions port is not used); every model outcome is a point result with a reason.
-PayloadRange RunPayloadRange(const MissionPorts& ports, const PayloadRangeRequest& request,
-                             const std::function<void(const PayloadRangeProgress&)>& on_progress = {});
+PayloadRange RunPayloadRange(
+    const MissionPorts& ports, const PayloadRangeRequest& request,
+    const std::function<void(const PayloadRangeProgress&)>& on_progress = {});
 
 }  // namespace hector::mission

@@ -14,7 +14,8 @@ double MassBuildUp_kg(const doc::MassData& mass);
 
 /// Operating mass of the mass model `name`: its stated operating_mass_kg or the build-up.
 /// nullopt when the aircraft has no mass block, no model of that name or the model sets neither.
-std::optional<double> MassModelOperatingMass_kg(const doc::Aircraft& aircraft, const std::string& name);
+std::optional<double> MassModelOperatingMass_kg(const doc::Aircraft& aircraft,
+                                                const std::string& name);
 
 /// The mass-model names of the aircraft, "a | b" (for messages); "" without a mass block.
 std::string MassModelNames(const doc::Aircraft& aircraft);
