@@ -136,6 +136,8 @@ class Executor {
     std::string missing;
     if (!trim.client().WaitForReplicas(1, wait)) missing += " trim";
     if (!engine.client().WaitForReplicas(1, wait)) missing += " engine";
+    // Power available travels on its own topic pair (hector/v1/engine/rating/*), its own client.
+    if (!engine.rating_client().WaitForReplicas(1, wait)) missing += " engine(rating)";
     if (study.needs_emissions) {
       throw std::logic_error("study kind " + study.kind + ": the emissions port is not wired yet");
     }
