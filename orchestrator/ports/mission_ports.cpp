@@ -140,6 +140,22 @@ dds::ClientOptions MakeClientOptions(const std::string& role, const char* reques
   return c;
 }
 
+/// The answers of one DDS request when its reply arrives (deferred: the caller's get() waits):
+/// counts it, and turns a request that failed as a whole into one failed answer per point.
+template <class Answer, class Result, class Convert>
+std::future<std::vector<Answer>> AnswerWhenReplied(std::future<Result> future, std::size_t n,
+                                                   std::shared_ptr<CounterSet> counters,
+                                                   std::string what, Convert convert) {
+  return std::async(std::launch::deferred, [future = std::move(future), n, counters = std::move(counters),
+                                            what = std::move(what), convert]() mutable {
+    auto result = future.get();
+    counters->End();
+    if (result.reply) counters->Served(result.server_instance, n);
+    if (!result.reply) return FailedAnswers<Answer>(n, what + " request: " + Describe(result.status));
+    return convert(*result.reply);
+  });
+}
+
 }  // namespace
 
 DdsTrimPort::DdsTrimPort(dds::Participant& participant, v1::ModelRef aircraft, int engine_count,
@@ -152,18 +168,10 @@ DdsTrimPort::DdsTrimPort(dds::Participant& participant, v1::ModelRef aircraft, i
 std::future<std::vector<mission::TrimAnswer>> DdsTrimPort::Submit(
     std::vector<mission::TrimQuery> queries) {
   counters_.Begin(queries.size());
-  auto future = client_.Submit(ToTrimRequest(queries, aircraft_));
   const std::size_t n = queries.size();
-  return std::async(std::launch::deferred, [future = std::move(future), n, counters = counters_ptr_,
-                                            engines = engine_count_]() mutable {
-    auto result = future.get();
-    counters->End();
-    if (result.reply) counters->Served(result.server_instance, n);
-    if (!result.reply) {
-      return FailedAnswers<mission::TrimAnswer>(n, "trim request: " + Describe(result.status));
-    }
-    return FromTrimReply(*result.reply, n, engines);
-  });
+  return AnswerWhenReplied<mission::TrimAnswer>(
+      client_.Submit(ToTrimRequest(queries, aircraft_)), n, counters_ptr_, "trim",
+      [n, engines = engine_count_](const v1::TrimReply& r) { return FromTrimReply(r, n, engines); });
 }
 
 DdsEnginePort::DdsEnginePort(dds::Participant& participant, v1::ModelRef engine,
@@ -177,37 +185,19 @@ DdsEnginePort::DdsEnginePort(dds::Participant& participant, v1::ModelRef engine,
 std::future<std::vector<mission::RatingAnswer>> DdsEnginePort::SubmitRating(
     std::vector<mission::RatingQuery> queries) {
   counters_.Begin(queries.size());
-  auto future = rating_client_.Submit(ToRatingRequest(queries, engine_));
   const std::size_t n = queries.size();
-  return std::async(std::launch::deferred,
-                    [future = std::move(future), n, counters = counters_ptr_]() mutable {
-                      auto result = future.get();
-                      counters->End();
-                      if (result.reply) counters->Served(result.server_instance, n);
-                      if (!result.reply) {
-                        return FailedAnswers<mission::RatingAnswer>(
-                            n, "engine rating request: " + Describe(result.status));
-                      }
-                      return FromRatingReply(*result.reply, n);
-                    });
+  return AnswerWhenReplied<mission::RatingAnswer>(
+      rating_client_.Submit(ToRatingRequest(queries, engine_)), n, counters_ptr_, "engine rating",
+      [n](const v1::EngineRatingReply& r) { return FromRatingReply(r, n); });
 }
 
 std::future<std::vector<mission::EngineAnswer>> DdsEnginePort::Submit(
     std::vector<mission::EngineQuery> queries) {
   counters_.Begin(queries.size());
-  auto future = client_.Submit(ToEngineRequest(queries, engine_));
   const std::size_t n = queries.size();
-  return std::async(std::launch::deferred,
-                    [future = std::move(future), n, counters = counters_ptr_]() mutable {
-                      auto result = future.get();
-                      counters->End();
-                      if (result.reply) counters->Served(result.server_instance, n);
-                      if (!result.reply) {
-                        return FailedAnswers<mission::EngineAnswer>(
-                            n, "engine request: " + Describe(result.status));
-                      }
-                      return FromEngineReply(*result.reply, n);
-                    });
+  return AnswerWhenReplied<mission::EngineAnswer>(
+      client_.Submit(ToEngineRequest(queries, engine_)), n, counters_ptr_, "engine",
+      [n](const v1::EngineReply& r) { return FromEngineReply(r, n); });
 }
 
 DdsEmissionsPort::DdsEmissionsPort(dds::Participant& participant,

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "hector/common/errors.hpp"
 #include "hector/dds/convert.hpp"
@@ -61,19 +62,26 @@ std::string AmbientProblem(double altitude_m, double mach, double isa_dev_K) {
   return "";
 }
 
+/// The solver options a request carries (its caps; 0 = the core's default) and one answer slot
+/// per point; invalid options answer every point kBadRequest.
+template <class Request, class Reply>
+std::optional<Status> PrepareBatch(const Request& request, Reply& reply, Options* options) {
+  dds::ApplySolverCaps(request.options(), options);
+  std::string why;
+  reply.points().resize(request.points().size());
+  if (options->IsValid(&why)) return std::nullopt;
+  Status bad{StatusCode::kBadRequest, "solver options: " + why};
+  for (auto& p : reply.points()) p.status(dds::ToWire(bad));
+  return bad;
+}
+
 }  // namespace
 
 Status SolveRatingBatch(const EngineModel& engine, const v1::EngineRatingRequest& request,
                         v1::EngineRatingReply& reply) {
   Options options;
-  dds::ApplySolverCaps(request.options(), &options);
   std::string why;
-  reply.points().resize(request.points().size());
-  if (!options.IsValid(&why)) {
-    Status bad{StatusCode::kBadRequest, "solver options: " + why};
-    for (auto& p : reply.points()) p.status(dds::ToWire(bad));
-    return bad;
-  }
+  if (auto bad = PrepareBatch(request, reply, &options)) return *bad;
   BatchStatus batch("not solved");
   for (std::size_t i = 0; i < request.points().size(); ++i) {
     const auto& in = request.points()[i];
@@ -126,15 +134,7 @@ Status SolveRatingBatch(const EngineModel& engine, const v1::EngineRatingRequest
 Status SolveEngineBatch(const EngineModel& engine, const v1::EngineRequest& request,
                         v1::EngineReply& reply) {
   Options options;
-  // Solver caps travel in the request (0 = the core's default).
-  dds::ApplySolverCaps(request.options(), &options);
-  std::string why;
-  reply.points().resize(request.points().size());
-  if (!options.IsValid(&why)) {
-    Status bad{StatusCode::kBadRequest, "solver options: " + why};
-    for (auto& p : reply.points()) p.status(dds::ToWire(bad));
-    return bad;
-  }
+  if (auto bad = PrepareBatch(request, reply, &options)) return *bad;
   BatchStatus batch("not solved");
   const auto n_unknowns = static_cast<std::size_t>(engine.unknown_count());
   for (std::size_t i = 0; i < request.points().size(); ++i) {

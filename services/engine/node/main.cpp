@@ -44,6 +44,24 @@ class EngineCache {
   std::map<std::string, EnginePtr> parsed_;
 };
 
+/// The engine a request names; when it cannot be had, every point of the reply carries the status
+/// and `status` is set (the request is answered, never dropped).
+template <class Reply>
+EnginePtr EngineFor(EngineCache& cache, const v1::ModelRef& ref, std::size_t points, Reply& reply,
+                    Status& status) {
+  auto got = ref.sha256().empty()
+                 ? std::variant<EnginePtr, Status>(Status{
+                       StatusCode::kBadRequest, "the request names no engine (ModelRef.sha256 is empty)"})
+                 : cache.Get(ref);
+  if (auto* s = std::get_if<Status>(&got)) {
+    reply.points().resize(points);
+    for (auto& p : reply.points()) p.status(dds::ToWire(*s));
+    status = *s;
+    return nullptr;
+  }
+  return std::get<EnginePtr>(got);
+}
+
 int Main(int argc, char** argv) {
   using Server = dds::RequestServer<v1::EngineRequest, v1::EngineRequestPubSubType, v1::EngineReply,
                                     v1::EngineReplyPubSubType>;
@@ -61,34 +79,18 @@ int Main(int argc, char** argv) {
         participant, queue, dds::topics::kEngineRequest, dds::topics::kEngineReply, instance,
         [cache](const v1::EngineRequest& request, v1::EngineReply& reply) -> Status {
           if (request.points().empty()) return {StatusCode::kOk, "ready"};
-          auto got = request.engine().sha256().empty()
-                         ? std::variant<EnginePtr, Status>(Status{
-                               StatusCode::kBadRequest,
-                               "the request names no engine (ModelRef.sha256 is empty)"})
-                         : cache->Get(request.engine());
-          if (auto* s = std::get_if<Status>(&got)) {
-            reply.points().resize(request.points().size());
-            for (auto& p : reply.points()) p.status(dds::ToWire(*s));
-            return *s;
-          }
-          return engine::SolveEngineBatch(*std::get<EnginePtr>(got), request, reply);
+          Status status;
+          const auto engine = EngineFor(*cache, request.engine(), request.points().size(), reply, status);
+          return engine ? engine::SolveEngineBatch(*engine, request, reply) : status;
         }));
     servers.push_back(std::make_unique<RatingServer>(
         participant, queue, dds::topics::kEngineRatingRequest, dds::topics::kEngineRatingReply,
         instance,
         [cache](const v1::EngineRatingRequest& request, v1::EngineRatingReply& reply) -> Status {
           if (request.points().empty()) return {StatusCode::kOk, "ready"};
-          auto got = request.engine().sha256().empty()
-                         ? std::variant<EnginePtr, Status>(Status{
-                               StatusCode::kBadRequest,
-                               "the request names no engine (ModelRef.sha256 is empty)"})
-                         : cache->Get(request.engine());
-          if (auto* s = std::get_if<Status>(&got)) {
-            reply.points().resize(request.points().size());
-            for (auto& p : reply.points()) p.status(dds::ToWire(*s));
-            return *s;
-          }
-          return engine::SolveRatingBatch(*std::get<EnginePtr>(got), request, reply);
+          Status status;
+          const auto engine = EngineFor(*cache, request.engine(), request.points().size(), reply, status);
+          return engine ? engine::SolveRatingBatch(*engine, request, reply) : status;
         }));
     return servers;
   };
