@@ -28,6 +28,7 @@ struct Curve {
   // climb costs m g Vc exactly; hover power Ph0 (1 + h / 5 km) OGE, x 0.9 in ground effect.
   double engine_rating_W = 1.1e6;
   double hover_W = 2.5e5;
+  double mtow_kg = 1e9;  // the trim flags points above it (trim flag bit 0)
   double P(double v) const { return a / std::max(v, 1.0) + b + c * v * v * v; }
   double EngineRating(double h) const { return engine_rating_W * (1.0 - h / 1.0e4); }
   double Hover(double h, bool ige) const { return hover_W * (1.0 + h / 5.0e3) * (ige ? 0.9 : 1.0); }
@@ -47,6 +48,7 @@ class FakeTrim final : public TrimPort {
       t.engine_power_W = {t.total_power_W / 2, t.total_power_W / 2};
       t.power_available_W = c_.available_W;
       t.power_margin_W = c_.available_W - t.total_power_W;
+      if (x.gross_mass_kg > c_.mtow_kg) t.flags |= trim_flags::kAboveMaxTakeoffMass;
       out.push_back(t);
     }
     ++requests_;
@@ -224,6 +226,28 @@ TEST(HoverCeiling, OgeAndIgeAtTheCrossingOfRequiredAndAvailable) {
   const auto none = EvaluateHoverCeiling(th, e, s, r);
   EXPECT_FALSE(none.oge.altitude_m);
   EXPECT_NE(none.oge.reason.find("above the power available"), std::string::npos) << none.oge.reason;
+}
+
+// Above MTOW every point is flagged: kept with the reason, and neither a maximum speed, a climb nor
+// a ceiling is computed from flagged trims.
+TEST(PerformanceCurve, AboveMtowNothingIsDerivedFromFlaggedTrims) {
+  Curve c;
+  c.mtow_kg = 2000;
+  FakeTrim t(c);
+  FakeEngine e(c);
+  auto r = Grid(20, 10, 70);
+  r.power_limits = true;
+  const auto curve = EvaluatePerformanceCurve(t, e, 2, r);
+  EXPECT_FALSE(curve.vbe || curve.vbr || curve.max_speed_kt || curve.max_rate_of_climb_m_per_s);
+  EXPECT_NE(curve.max_speed_reason.find("above MTOW"), std::string::npos) << curve.max_speed_reason;
+  for (const auto& p : curve.points) EXPECT_EQ(p.reason, "trim flags 1 (above MTOW)");
+  PerformanceStudyRequest s;
+  s.engine_count = 2;
+  HoverCeilingRequest h;
+  h.gross_mass_kg = 2300;
+  const auto ceiling = EvaluateHoverCeiling(t, e, s, h);
+  EXPECT_FALSE(ceiling.oge.altitude_m || ceiling.ige.altitude_m);
+  EXPECT_NE(ceiling.oge.reason.find("above MTOW"), std::string::npos) << ceiling.oge.reason;
 }
 
 TEST(GoldenMaximum, FindsAParabolaVertexAndCountsEvaluations) {

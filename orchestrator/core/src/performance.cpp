@@ -48,7 +48,7 @@ PerformancePoint ToPerformancePoint(const FlightPointAnswer& a, double airspeed_
       p.fuel_flow_kg_per_h > 0.0 ? airspeed_kt * units::kMetresPerSecondPerKnot * 3.6 / p.fuel_flow_kg_per_h
                                  : 0.0;
   if (a.trim.flags != 0) {
-    p.reason = a.trim.message.empty() ? "trim flags " + std::to_string(a.trim.flags) : a.trim.message;
+    p.reason = a.trim.message.empty() ? DescribeTrimFlags(a.trim.flags) : a.trim.message;
     return p;
   }
   if (a.trim.power_margin_W < 0.0) {
@@ -221,7 +221,14 @@ PowerPoint EvaluatePowerPoint(TrimPort& trim, EnginePort& engine, int engine_cou
     p.reason = a.message.empty() ? a.trim.message : a.message;
     return p;
   }
-  p.above_vne = (a.trim.flags & 2u) != 0u;  // trim::kFlagAboveVne
+  p.above_vne = (a.trim.flags & trim_flags::kAboveVne) != 0u;
+  // Any other limit flag but the trim's own power check (the study compares with its own power
+  // available) makes the point unusable: e.g. above MTOW.
+  const std::uint32_t other = a.trim.flags & ~(trim_flags::kAboveVne | trim_flags::kPowerAboveAvailable);
+  if (other != 0u) {
+    p.reason = DescribeTrimFlags(a.trim.flags);
+    return p;
+  }
   RatingQuery rq;
   rq.rating = "max-continuous";
   rq.altitude_m = r.altitude_m;
@@ -252,6 +259,7 @@ void FindMaxLevelSpeed(TrimPort& trim, EnginePort& engine, int engine_count, Per
   // The fastest grid speed that trims inside VNE with power to spare.
   double lo = -1.0;
   PowerPoint plo;
+  std::string why_not;  // of the slowest grid point tried
   for (auto it = c.points.rbegin(); it != c.points.rend(); ++it) {
     const auto p = eval(it->airspeed_kt);
     if (p.ok && !p.above_vne && p.excess_W >= 0.0) {
@@ -259,10 +267,11 @@ void FindMaxLevelSpeed(TrimPort& trim, EnginePort& engine, int engine_count, Per
       plo = p;
       break;
     }
-    if (p.ok && !p.above_vne) continue;  // above the power at this speed: look slower
+    why_not = !p.ok ? p.reason : p.above_vne ? "above VNE" : "power required above maximum continuous (" + p.limited_by + ")";
   }
   if (lo < 0.0) {
-    c.max_speed_reason = "no grid speed trims inside VNE with power to spare at maximum continuous power";
+    c.max_speed_reason = "no grid speed trims inside VNE with power to spare at maximum continuous power (at " +
+                         std::to_string(c.points.empty() ? 0.0 : c.points.front().airspeed_kt) + " kt: " + why_not + ")";
     c.max_speed_limited_by = "power";
     return;
   }
@@ -482,6 +491,10 @@ HoverCeiling EvaluateHoverCeiling(TrimPort& trim, EnginePort& engine,
     CeilingSample s;
     if (!a.trim.ok || !a.trim.converged) {
       s.reason = a.message;
+      return s;
+    }
+    if ((a.trim.flags & ~trim_flags::kPowerAboveAvailable) != 0u) {  // e.g. above MTOW
+      s.reason = DescribeTrimFlags(a.trim.flags);
       return s;
     }
     if (!pa.ok) {

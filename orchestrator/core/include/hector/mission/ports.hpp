@@ -37,6 +37,20 @@ struct TrimQuery {
   std::vector<double> warm_start;  // opaque to the loop; empty = cold start
 };
 
+/// The trim model's flag bits as they travel in TrimPointResult.flags (hector::trim::Flag; part of
+/// the wire interface, docs/topics.md), for the loop and the studies, which cannot include the
+/// trim core.
+namespace trim_flags {
+inline constexpr std::uint32_t kAboveMaxTakeoffMass = 1u << 0;
+inline constexpr std::uint32_t kAboveVne = 1u << 1;
+inline constexpr std::uint32_t kPowerAboveAvailable = 1u << 2;
+inline constexpr std::uint32_t kNoConvergence = 1u << 3;
+inline constexpr std::uint32_t kInvalidInput = 1u << 4;
+inline constexpr std::uint32_t kAdvancingTipSupersonic = 1u << 5;
+}  // namespace trim_flags
+/// "trim flags 5 (above MTOW, power above available)".
+std::string DescribeTrimFlags(std::uint32_t flags);
+
 struct TrimAnswer {
   bool ok = false;  // false: the request or the point failed (message says why)
   std::string message;
