@@ -1,11 +1,14 @@
 #include "hector/mission/payload_range.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <exception>
 #include <limits>
+#include <mutex>
+#include <thread>
 #include <sstream>
 #include <variant>
 
@@ -32,6 +35,43 @@ std::string Num(double v, int precision = 6) {
   s << v;
   return s.str();
 }
+
+/// Ports of one payload point: forward to the study's ports and count that point's own requests
+/// and points, so a point's counters do not depend on the points in flight beside it.
+class PointTrimPort final : public TrimPort {
+ public:
+  explicit PointTrimPort(TrimPort& inner) : inner_(inner) {}
+  std::future<std::vector<TrimAnswer>> Submit(std::vector<TrimQuery> q) override {
+    ++counters_.requests;
+    counters_.points += q.size();
+    return inner_.Submit(std::move(q));
+  }
+  PortCounters counters() const override { return counters_; }
+
+ private:
+  TrimPort& inner_;
+  PortCounters counters_;
+};
+
+class PointEnginePort final : public EnginePort {
+ public:
+  explicit PointEnginePort(EnginePort& inner) : inner_(inner) {}
+  std::future<std::vector<EngineAnswer>> Submit(std::vector<EngineQuery> q) override {
+    ++counters_.requests;
+    counters_.points += q.size();
+    return inner_.Submit(std::move(q));
+  }
+  std::future<std::vector<RatingAnswer>> SubmitRating(std::vector<RatingQuery> q) override {
+    ++counters_.requests;
+    counters_.points += q.size();
+    return inner_.SubmitRating(std::move(q));
+  }
+  PortCounters counters() const override { return counters_; }
+
+ private:
+  EnginePort& inner_;
+  PortCounters counters_;
+};
 
 /// One pass of the mission loop at take-off fuel F (payload_range.hpp).
 struct Pass {
@@ -105,16 +145,42 @@ class Study {
       unique.push_back(p);
     }
 
+    // The points are independent: `concurrency` workers take the next point, each with its own
+    // chain of missions; results are stored by index, so they do not depend on the concurrency.
     point_count_ = static_cast<int>(unique.size());
-    for (const auto& [payload, name] : unique) {
-      PayloadRangePoint pt = SolvePoint(payload);
-      pt.corner = name;
-      if (!pt.converged && name == "max_payload" && !max_reason.empty()) {
-        pt.reason += "; maximum payload: " + max_reason;
+    out.points.resize(unique.size());
+    std::atomic<std::size_t> next{0};
+    std::vector<std::exception_ptr> errors(unique.size());
+    auto work = [&] {
+      for (std::size_t i = next++; i < unique.size(); i = next++) {
+        try {
+          const auto& [payload, name] = unique[i];
+          PayloadRangePoint pt = SolvePoint(payload);
+          pt.corner = name;
+          if (!pt.converged && name == "max_payload" && !max_reason.empty()) {
+            pt.reason += "; maximum payload: " + max_reason;
+          }
+          out.points[i] = std::move(pt);
+          std::lock_guard<std::mutex> lock(progress_mutex_);
+          ++points_done_;
+          ReportLocked(0, out.points[i].payload_kg, out.points[i].residual, true);
+        } catch (...) {
+          errors[i] = std::current_exception();
+          next = unique.size();  // the first failure stops the study (a cancel, a throwing callback)
+        }
       }
-      out.points.push_back(std::move(pt));
-      ++points_done_;
-      Report(0, out.points.back().payload_kg, out.points.back().residual, true);
+    };
+    const std::size_t workers =
+        std::min<std::size_t>(static_cast<std::size_t>(std::max(1, req_.concurrency)), unique.size());
+    if (workers <= 1) {
+      work();
+    } else {
+      std::vector<std::thread> pool;
+      for (std::size_t w = 0; w < workers; ++w) pool.emplace_back(work);
+      for (auto& t : pool) t.join();
+    }
+    for (const auto& e : errors) {
+      if (e) std::rethrow_exception(e);
     }
     out.converged = !out.points.empty();
     int failed = 0;
@@ -146,7 +212,11 @@ class Study {
     double vbe_kt = 0.0;  // climb
   };
 
-  void Report(int iteration, double payload, double residual, bool done = false) const {
+  void Report(int iteration, double payload, double residual, bool done = false) {
+    std::lock_guard<std::mutex> lock(progress_mutex_);
+    ReportLocked(iteration, payload, residual, done);
+  }
+  void ReportLocked(int iteration, double payload, double residual, bool done) const {
     if (!on_progress_) return;
     PayloadRangeProgress p;
     p.point_done = done;
@@ -168,7 +238,7 @@ class Study {
   }
 
   /// Vbr (and the specific range there) and Vbe at `gross_kg` from the performance curve.
-  std::optional<Speeds> Vbr(double gross_kg, std::string* why) {
+  std::optional<Speeds> Vbr(const MissionPorts& ports, double gross_kg, std::string* why) {
     PerformanceCurveRequest r;
     r.gross_mass_kg = gross_kg;
     r.altitude_m = CruiseAltitudeMsl_m();
@@ -177,7 +247,7 @@ class Study {
     r.search_tolerance_kt = req_.vbr_search_tolerance_kt;
     PerformanceCurve c;
     try {
-      c = EvaluatePerformanceCurve(*ports_.trim, *ports_.engine, req_.aircraft.engine_count, r);
+      c = EvaluatePerformanceCurve(*ports.trim, *ports.engine, req_.aircraft.engine_count, r);
     } catch (const std::exception& e) {
       *why = std::string("Vbr: the performance curve failed: ") + e.what();
       return std::nullopt;
@@ -209,8 +279,8 @@ class Study {
   /// distance during a secant: with a fixed step a new, short segment appears whenever the
   /// cruise time crosses a multiple of the step, and the trapezoid's half-segment interpolation
   /// toward the descent rate jumps (~0.1 kg at 60 s). 0: the request's cruise step as it is.
-  Pass RunPass(double payload, double fuel, const Speeds& v, double distance_m,
-               int cruise_segments = 0) {
+  Pass RunPass(const MissionPorts& ports, double payload, double fuel, const Speeds& v,
+               double distance_m, int cruise_segments = 0) {
     Pass p;
     char name[96];
     std::snprintf(name, sizeof name, "payload-range-%s-%gkg",
@@ -243,7 +313,7 @@ class Study {
     o.isa_deviation_K = req_.isa_deviation_K;
     o.evaluate_emissions = false;
     ++missions_;
-    p.result = RunMission(p.mission.name, profile, ports_, o);
+    p.result = RunMission(p.mission.name, profile, ports, o);
     const auto& r = p.result;
     if (r.status == MissionStatus::kInfeasible || r.status == MissionStatus::kFailure ||
         r.status == MissionStatus::kCancelled || r.history.empty()) {
@@ -282,12 +352,12 @@ class Study {
     auto g = [&](double payload, bool* ok) {
       const double fuel = PayloadRangeFuel_kg(req_, payload);
       const double tom = a.operating_mass_kg + payload + fuel;
-      const auto v = Vbr(tom - 0.5 * (fuel - req_.reserve_kg), why);
+      const auto v = Vbr(ports_, tom - 0.5 * (fuel - req_.reserve_kg), why);
       if (!v) {
         *ok = false;
         return 0.0;
       }
-      const Pass p = RunPass(payload, fuel, *v, MinimumDistance(*v));
+      const Pass p = RunPass(ports_, payload, fuel, *v, MinimumDistance(*v));
       if (!p.ok) {
         *ok = false;
         *why = "shortest mission at payload " + Num(payload) + " kg: " + p.reason;
@@ -333,16 +403,17 @@ class Study {
 
   PayloadRangePoint SolvePoint(double payload) {
     const auto t0 = Clock::now();
-    const auto trim0 = ports_.trim->counters().points;
-    const auto engine0 = ports_.engine->counters().points;
+    PointTrimPort trim(*ports_.trim);
+    PointEnginePort engine(*ports_.engine);
+    const MissionPorts ports{&trim, &engine, nullptr};
     PayloadRangePoint pt;
     pt.payload_kg = payload;
     pt.fuel_kg = PayloadRangeFuel_kg(req_, payload, &pt.limited_by);
     pt.takeoff_mass_kg = req_.aircraft.operating_mass_kg + payload + pt.fuel_kg;
     pt.reserve_kg = req_.reserve_kg;
     auto finish = [&]() {
-      pt.trim_points = static_cast<int>(ports_.trim->counters().points - trim0);
-      pt.engine_points = static_cast<int>(ports_.engine->counters().points - engine0);
+      pt.trim_points = static_cast<int>(trim.counters().points);
+      pt.engine_points = static_cast<int>(engine.counters().points);
       pt.wall_time_s = Seconds(t0, Clock::now());
       return pt;
     };
@@ -353,7 +424,7 @@ class Study {
     }
     pt.mean_aum_kg = pt.takeoff_mass_kg - 0.5 * (pt.fuel_kg - req_.reserve_kg);
     std::string why;
-    const auto vbr = Vbr(pt.mean_aum_kg, &why);
+    const auto vbr = Vbr(ports, pt.mean_aum_kg, &why);
     if (!vbr) {
       pt.reason = why;
       return finish();
@@ -374,7 +445,7 @@ class Study {
       }
     };
     // Iterate 0: the shortest mission. It decides whether the payload can fly at all.
-    Pass p0 = RunPass(payload, pt.fuel_kg, *vbr, d_min);
+    Pass p0 = RunPass(ports, payload, pt.fuel_kg, *vbr, d_min);
     double d0 = d_min;
     Report(0, payload, p0.result.history.empty() ? 0.0 : p0.result.history.back().residual);
     if (!p0.ok) {
@@ -409,7 +480,7 @@ class Study {
       // The pass below reports the geometry error.
     }
     for (int it = 1; it <= req_.max_secant_iterations; ++it) {
-      Pass p1 = RunPass(payload, pt.fuel_kg, *vbr, d1, cruise_segments);
+      Pass p1 = RunPass(ports, payload, pt.fuel_kg, *vbr, d1, cruise_segments);
       Report(it, payload, p1.result.history.empty() ? 0.0 : p1.result.history.back().residual);
       if (!p1.ok) {
         accept(p1, it + 1);
@@ -448,8 +519,9 @@ class Study {
   const PayloadRangeRequest& req_;
   const std::function<void(const PayloadRangeProgress&)>& on_progress_;
   std::vector<double> grid_;
-  int missions_ = 0;
-  int points_done_ = 0;
+  std::atomic<int> missions_{0};
+  std::mutex progress_mutex_;
+  int points_done_ = 0;  // under progress_mutex_
   int point_count_ = 0;
 };
 
@@ -488,6 +560,7 @@ bool PayloadRangeRequest::IsValid(std::string* why) const {
   }
   if (!(tolerance > 0.0 && tolerance < 1.0)) return fail("tolerance in (0, 1)");
   if (max_secant_iterations < 1) return fail("max_secant_iterations >= 1");
+  if (concurrency < 1 || concurrency > 256) return fail("concurrency in [1, 256]");
   if (!(min_cruise_leg_m > 0.0)) return fail("min_cruise_leg_m > 0");
   return true;
 }

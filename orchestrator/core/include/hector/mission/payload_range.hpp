@@ -83,6 +83,11 @@ struct PayloadRangeRequest {
   int max_secant_iterations = 12;  // per point (and for the maximum payload)
   double min_cruise_leg_m = 1.0;   // the shortest mission's cruise leg
 
+  /// Payload points solved together, each on its own worker thread with its own chain of
+  /// missions (the maximum-payload search before them is one chain). The ports must then be
+  /// thread-safe. Results are stored by point, so they do not depend on the concurrency.
+  int concurrency = 1;
+
   bool IsValid(std::string* why = nullptr) const;
 };
 
@@ -105,7 +110,7 @@ struct PayloadRangePoint {
   double residual = 0.0;      // (burn + reserve - F) / (burn + reserve) of the last mission
   double mean_aum_kg = 0.0;   // the mass Vbr was taken at
   int segments = 0;           // of the point's mission
-  int trim_points = 0;        // all missions of the point
+  int trim_points = 0;        // all missions of the point (its own requests, whatever runs beside it)
   int engine_points = 0;
   double wall_time_s = 0.0;
   Mission mission;  // the point's mission (reserve fixed, mass model named): runs as any mission
