@@ -40,7 +40,42 @@ LoadedPerformanceStudy Convert(const std::string& path, config::LoadedDocument d
   return out;
 }
 
+LoadedPayloadRangeStudy ConvertPayloadRange(const std::string& path, config::LoadedDocument doc) {
+  LoadedPayloadRangeStudy out;
+  const bool ok = doc.ok();
+  out.diagnostics = std::move(doc.diagnostics);
+  const std::string want = doc::PayloadRangeStudy::descriptor()->full_name();
+  if (doc.message != nullptr && doc.type_name != want) {
+    out.diagnostics.push_back({config::Diagnostic::Severity::kError, {path, 1, 1}, "proto-message",
+                               "value " + doc.type_name + " violates: a " + want + " document"});
+    return out;
+  }
+  if (!ok) return out;
+  const auto& s = dynamic_cast<const doc::PayloadRangeStudy&>(*doc.message);
+  PayloadRangeStudyDefinition d;
+  d.name = s.header().name();
+  d.aircraft_path =
+      (std::filesystem::path(path).parent_path() / s.aircraft()).lexically_normal().string();
+  if (!s.mass_model().empty()) d.mass_model = s.mass_model();
+  d.payloads_kg.assign(s.payloads_kg().begin(), s.payloads_kg().end());
+  d.payload_step_kg = s.payload_step_kg();
+  if (s.cruise_altitude_m() != 0.0) d.cruise_altitude_m = s.cruise_altitude_m();
+  d.reserve_kg = s.reserve_kg();
+  if (s.cruise_time_step_s() > 0.0) d.cruise_time_step_s = s.cruise_time_step_s();
+  d.concurrency = s.concurrency() > 0 ? s.concurrency() : 8;
+  out.study = std::move(d);
+  return out;
+}
+
 }  // namespace
+
+LoadedPayloadRangeStudy LoadPayloadRangeStudy(const std::string& path) {
+  return ConvertPayloadRange(path, config::LoadDocument(path));
+}
+
+LoadedPayloadRangeStudy ParsePayloadRangeStudy(const std::string& path, const std::string& text) {
+  return ConvertPayloadRange(path, config::ParseDocument(path, text));
+}
 
 std::vector<double> ExpandSpeedGrid(double min_kt, double step_kt, double max_kt) {
   std::vector<double> out;

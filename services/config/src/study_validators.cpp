@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "hector/config/document.hpp"
+#include "hector/config/mass_model.hpp"
 #include "hector/proto/aircraft.pb.h"
 #include "hector/proto/study.pb.h"
 
@@ -38,8 +39,8 @@ std::optional<doc::Aircraft> LoadStudyAircraft(const std::string& aircraft, Chec
   if (!problem.empty()) return std::nullopt;
   const auto& a = dynamic_cast<const doc::Aircraft&>(*doc.message);
   c.Check(!a.powerplant().engine().empty(), "aircraft", "\"" + aircraft + "\"",
-          "the aircraft names its engine document (powerplant.engine): a performance study "
-          "evaluates the engine");
+          "the aircraft names its engine document (powerplant.engine): a study evaluates the "
+          "engine");
   return a;
 }
 
@@ -83,6 +84,40 @@ void ValidatePerformanceStudy(const google::protobuf::Message& message, Checker&
     c.CheckElement(d >= -60.0 && d <= 60.0, "ceiling_isa_devs_K", i, s.ceiling_isa_devs_k_size(), d,
                    "-60 <= ceiling_isa_devs_K <= 60");
   }
+  c.InRange("concurrency", s.concurrency(), 0.0, 256.0);
+}
+
+void ValidatePayloadRangeStudy(const google::protobuf::Message& message, Checker& c) {
+  const auto& s = dynamic_cast<const doc::PayloadRangeStudy&>(message);
+  const auto aircraft = LoadStudyAircraft(s.aircraft(), c);
+  const std::string model = s.mass_model().empty() ? "paper" : s.mass_model();
+  if (aircraft) {
+    const bool has_mass = c.Check(aircraft->has_mass(), "aircraft", "\"" + s.aircraft() + "\"",
+                                  "a payload-range study needs the aircraft's mass block "
+                                  "(aircraft.proto MassData)");
+    if (has_mass) {
+      c.Check(config::MassModelOperatingMass_kg(*aircraft, model).has_value(), "mass_model",
+              "\"" + s.mass_model() + "\"",
+              "a mass model of the aircraft (" + config::MassModelNames(*aircraft) +
+                  "; \"\" = paper)");
+    }
+  }
+  for (int i = 0; i < s.payloads_kg_size(); ++i) {
+    const double m = s.payloads_kg(i);
+    c.CheckElement(m >= 0.0 && m <= 100000.0, "payloads_kg", i, s.payloads_kg_size(), m,
+                   "0 <= payloads_kg <= 100000");
+  }
+  c.InRange("payload_step_kg", s.payload_step_kg(), 0.0, 100000.0);
+  if (s.payloads_kg_size() > 0) {
+    c.Check(s.payload_step_kg() == 0.0, "payload_step_kg", s.payload_step_kg(),
+            "payload_step_kg is 0 when payloads_kg lists the payloads (one or the other)");
+  }
+  if (s.cruise_altitude_m() != 0.0) {
+    c.Check(s.cruise_altitude_m() > 3.0 && s.cruise_altitude_m() <= 6000.0, "cruise_altitude_m",
+            s.cruise_altitude_m(), "3 < cruise_altitude_m <= 6000 (above the 3 m hover height; 0 = 200)");
+  }
+  c.InRange("reserve_kg", s.reserve_kg(), 0.0, 10000.0);
+  c.InRange("cruise_time_step_s", s.cruise_time_step_s(), 0.0, 600.0);
   c.InRange("concurrency", s.concurrency(), 0.0, 256.0);
 }
 

@@ -8,5 +8,6 @@
 namespace hector::config {
 
 void ValidatePerformanceStudy(const google::protobuf::Message& message, Checker& c);
+void ValidatePayloadRangeStudy(const google::protobuf::Message& message, Checker& c);
 
 }  // namespace hector::config

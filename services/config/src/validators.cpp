@@ -595,6 +595,8 @@ const std::map<std::string, DocumentType>& DocumentTypes() {
        {"aircraft", doc::Aircraft::descriptor(), ValidateAircraft}},
       {doc::PerformanceStudy::descriptor()->full_name(),
        {"performance-study", doc::PerformanceStudy::descriptor(), ValidatePerformanceStudy}},
+      {doc::PayloadRangeStudy::descriptor()->full_name(),
+       {"payload-range-study", doc::PayloadRangeStudy::descriptor(), ValidatePayloadRangeStudy}},
   };
   return kTypes;
 }

@@ -36,6 +36,29 @@ LoadedPerformanceStudy LoadPerformanceStudy(const std::string& path);
 /// relative aircraft path.
 LoadedPerformanceStudy ParsePerformanceStudy(const std::string& path, const std::string& text);
 
+/// A hector.doc.PayloadRangeStudy, defaults applied.
+struct PayloadRangeStudyDefinition {
+  std::string name;           // header.name
+  std::string aircraft_path;  // resolved relative to the study document
+  std::string mass_model = "paper";
+  std::vector<double> payloads_kg;  // empty: payload_step_kg, else 11 to the maximum payload
+  double payload_step_kg = 0.0;
+  double cruise_altitude_m = 200.0;
+  double reserve_kg = 0.0;
+  double cruise_time_step_s = 120.0;
+  int concurrency = 8;
+};
+
+struct LoadedPayloadRangeStudy {
+  std::optional<PayloadRangeStudyDefinition> study;  // set when the document has no errors
+  config::Diagnostics diagnostics;
+};
+
+/// Loads, validates and converts a payload-range-study document. Never throws for a bad
+/// document.
+LoadedPayloadRangeStudy LoadPayloadRangeStudy(const std::string& path);
+LoadedPayloadRangeStudy ParsePayloadRangeStudy(const std::string& path, const std::string& text);
+
 /// min, min + step, ... up to max inclusive (within 1e-9 relative), each computed as
 /// min + i step (no accumulated rounding). Empty unless 0 < min <= max and step > 0.
 std::vector<double> ExpandSpeedGrid(double min_kt, double step_kt, double max_kt);
