@@ -1,5 +1,6 @@
 // StudyResult <-> hector.doc.StudyResultMsg (idl/hector/proto/result.proto), field by field: every
-// field of PerformanceStudy and the structs it holds (performance.hpp). Keep in step with the
+// field of PerformanceStudy and the structs it holds (performance.hpp), and of PayloadRange and its
+// points (payload_range.hpp; a point's mission as its mission document text). Keep in step with the
 // structs: the round-trip test (tests/run/study_codec_test.cpp) fills every field with a distinct
 // value and compares the bits.
 #include "hector/proto/result.pb.h"
@@ -121,6 +122,57 @@ void ToMsg(const mission::PerformanceStudy& v, doc::PerformanceStudyMsg* m) {
   for (const auto& c : v.ceilings) ToMsg(c, m->add_ceilings());
 }
 
+void ToMsg(const mission::PayloadRangePoint& v, const std::string& document,
+           doc::PayloadRangePointMsg* m) {
+  m->set_payload_kg(v.payload_kg);
+  m->set_fuel_kg(v.fuel_kg);
+  m->set_takeoff_mass_kg(v.takeoff_mass_kg);
+  m->set_range_km(v.range_km);
+  m->set_cruise_speed_kt(v.cruise_speed_kt);
+  m->set_climb_speed_kt(v.climb_speed_kt);
+  m->set_fuel_burn_kg(v.fuel_burn_kg);
+  m->set_reserve_kg(v.reserve_kg);
+  m->set_time_s(v.time_s);
+  m->set_limited_by(v.limited_by);
+  m->set_corner(v.corner);
+  m->set_converged(v.converged);
+  m->set_reason(v.reason);
+  m->set_secant_iterations(v.secant_iterations);
+  m->set_residual(v.residual);
+  m->set_mean_aum_kg(v.mean_aum_kg);
+  m->set_segments(v.segments);
+  m->set_trim_points(v.trim_points);
+  m->set_engine_points(v.engine_points);
+  m->set_wall_time_s(v.wall_time_s);
+  m->set_mission_name(v.mission.name);
+  m->set_mission_document(document);
+}
+
+void ToMsg(const mission::PayloadRange& v, const std::vector<std::string>& documents,
+           doc::PayloadRangeMsg* m) {
+  if (documents.size() != v.points.size()) {
+    throw std::logic_error("payload-range result: " + std::to_string(documents.size()) +
+                           " mission documents for " + std::to_string(v.points.size()) + " points");
+  }
+  m->set_mass_model(v.mass_model);
+  m->set_operating_mass_kg(v.operating_mass_kg);
+  m->set_max_takeoff_mass_kg(v.max_takeoff_mass_kg);
+  m->set_usable_fuel_kg(v.usable_fuel_kg);
+  m->set_reserve_kg(v.reserve_kg);
+  for (std::size_t i = 0; i < v.points.size(); ++i) ToMsg(v.points[i], documents[i], m->add_points());
+  m->set_max_payload_kg(v.max_payload_kg);
+  m->set_max_range_km(v.max_range_km);
+  if (v.fuel_capacity_corner_payload_kg) {
+    m->set_fuel_capacity_corner_payload_kg(*v.fuel_capacity_corner_payload_kg);
+  }
+  m->set_converged(v.converged);
+  m->set_message(v.message);
+  m->set_wall_time_s(v.wall_time_s);
+  m->set_missions(v.missions);
+  m->set_trim_points(v.trim_points);
+  m->set_engine_points(v.engine_points);
+}
+
 // ---- from the message
 void FromMsg(const doc::PerformanceStudyRequestMsg& m, mission::PerformanceStudyRequest* v) {
   v->gross_masses_kg = Vec(m.gross_masses_kg());
@@ -225,6 +277,54 @@ void FromMsg(const doc::PerformanceStudyMsg& m, mission::PerformanceStudy* v) {
   for (const auto& c : m.ceilings()) FromMsg(c, &v->ceilings.emplace_back());
 }
 
+void FromMsg(const doc::PayloadRangePointMsg& m, mission::PayloadRangePoint* v) {
+  v->payload_kg = m.payload_kg();
+  v->fuel_kg = m.fuel_kg();
+  v->takeoff_mass_kg = m.takeoff_mass_kg();
+  v->range_km = m.range_km();
+  v->cruise_speed_kt = m.cruise_speed_kt();
+  v->climb_speed_kt = m.climb_speed_kt();
+  v->fuel_burn_kg = m.fuel_burn_kg();
+  v->reserve_kg = m.reserve_kg();
+  v->time_s = m.time_s();
+  v->limited_by = m.limited_by();
+  v->corner = m.corner();
+  v->converged = m.converged();
+  v->reason = m.reason();
+  v->secant_iterations = m.secant_iterations();
+  v->residual = m.residual();
+  v->mean_aum_kg = m.mean_aum_kg();
+  v->segments = m.segments();
+  v->trim_points = m.trim_points();
+  v->engine_points = m.engine_points();
+  v->wall_time_s = m.wall_time_s();
+  v->mission.name = m.mission_name();  // the mission itself travels as its document
+}
+
+void FromMsg(const doc::PayloadRangeMsg& m, mission::PayloadRange* v,
+             std::vector<std::string>* documents) {
+  v->mass_model = m.mass_model();
+  v->operating_mass_kg = m.operating_mass_kg();
+  v->max_takeoff_mass_kg = m.max_takeoff_mass_kg();
+  v->usable_fuel_kg = m.usable_fuel_kg();
+  v->reserve_kg = m.reserve_kg();
+  for (const auto& p : m.points()) {
+    FromMsg(p, &v->points.emplace_back());
+    documents->push_back(p.mission_document());
+  }
+  v->max_payload_kg = m.max_payload_kg();
+  v->max_range_km = m.max_range_km();
+  if (m.has_fuel_capacity_corner_payload_kg()) {
+    v->fuel_capacity_corner_payload_kg = m.fuel_capacity_corner_payload_kg();
+  }
+  v->converged = m.converged();
+  v->message = m.message();
+  v->wall_time_s = m.wall_time_s();
+  v->missions = m.missions();
+  v->trim_points = m.trim_points();
+  v->engine_points = m.engine_points();
+}
+
 }  // namespace
 
 std::string SerializeStudyResult(const StudyResult& result) {
@@ -233,6 +333,9 @@ std::string SerializeStudyResult(const StudyResult& result) {
   m.set_name(result.name);
   detail::ProvenanceToMsg(result.provenance, m.mutable_provenance());
   if (result.performance) ToMsg(*result.performance, m.mutable_performance());
+  if (result.payload_range) {
+    ToMsg(*result.payload_range, result.mission_documents, m.mutable_payload_range());
+  }
   std::string out;
   if (!m.SerializeToString(&out)) throw std::runtime_error("the study result does not serialize");
   return out;
@@ -251,6 +354,9 @@ StudyResult ParseStudyResult(const std::string& bytes) {
   switch (m.study_case()) {
     case doc::StudyResultMsg::kPerformance:
       FromMsg(m.performance(), &r.performance.emplace());
+      break;
+    case doc::StudyResultMsg::kPayloadRange:
+      FromMsg(m.payload_range(), &r.payload_range.emplace(), &r.mission_documents);
       break;
     case doc::StudyResultMsg::STUDY_NOT_SET:
       throw std::runtime_error("the study result of kind '" + r.kind + "' carries no study");

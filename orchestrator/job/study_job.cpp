@@ -13,7 +13,9 @@
 #include "hector/common/build_info.hpp"
 #include "hector/common/sha256.hpp"
 #include "hector/config/document.hpp"
+#include "hector/config/mass_model.hpp"
 #include "hector/engine/engine_loader.hpp"
+#include "hector/mission/mission_writer.hpp"
 #include "hector/mission/study_loader.hpp"
 #include "hector/proto/aircraft.pb.h"
 #include "hector/trim/aircraft_loader.hpp"
@@ -97,6 +99,91 @@ void RunPerformance(const LoadedStudy& study, const mission::MissionPorts& ports
       mission::RunPerformanceStudy(*ports.trim, *ports.engine, study.performance, progress);
 }
 
+// ---------------------------------------------------------------------- payload-range study
+std::string PayloadRangeAircraft(const std::string& name, const std::string& text) {
+  auto loaded = mission::ParsePayloadRangeStudy(name, text);
+  if (!loaded.study) Fail("study " + name + " does not load", loaded.diagnostics);
+  return loaded.study->aircraft_path;
+}
+
+void LoadPayloadRange(const std::string& name, const std::string& text, const doc::Aircraft& adoc,
+                      LoadedStudy& study) {
+  auto loaded = mission::ParsePayloadRangeStudy(name, text);
+  if (!loaded.study) Fail("study " + name + " does not load", loaded.diagnostics);
+  const auto& d = *loaded.study;
+  study.name = d.name;
+  const auto ow = config::MassModelOperatingMass_kg(adoc, d.mass_model);
+  if (!ow) {
+    throw std::runtime_error(name + ": field mass_model value \"" + d.mass_model +
+                             "\" violates: a mass model of the aircraft (" +
+                             config::MassModelNames(adoc) + ")");
+  }
+  auto& rq = study.payload_range;
+  rq.mass_model = d.mass_model;
+  rq.aircraft_path = d.aircraft_path;
+  auto& lim = rq.aircraft;  // as LoadJob fills them for a mission (mission_job.cpp)
+  lim.operating_mass_kg = *ow;
+  lim.max_takeoff_mass_kg = study.aircraft->max_takeoff_mass_kg;
+  lim.usable_fuel_kg = adoc.usable_fuel_capacity_kg();
+  lim.engine_count = study.aircraft->power.engine_count;
+  lim.power_available_per_engine_W = study.aircraft->power.power_available_per_engine_W;
+  lim.design_power_per_engine_W = study.engine->references.shaft_power_W;
+  lim.foca_max_power_per_engine_W = study.engine->references.shaft_power_W;
+  rq.payloads_kg = d.payloads_kg;
+  rq.payload_step_kg = d.payload_step_kg;
+  rq.cruise_altitude_agl_m = d.cruise_altitude_m;
+  rq.reserve_kg = d.reserve_kg;
+  rq.cruise_time_step_s = d.cruise_time_step_s;
+  rq.concurrency = d.concurrency;
+  std::string why;
+  if (!rq.IsValid(&why)) throw std::runtime_error(name + ": the payload-range request violates: " + why);
+  // Points: the payloads and up to three corners (the exact count once the maximum payload is
+  // known comes with the progress).
+  study.task_count = static_cast<int>(rq.payloads_kg.empty() ? 11 : rq.payloads_kg.size()) + 3;
+}
+
+std::string Fixed(double v, int precision) {
+  char text[48];
+  std::snprintf(text, sizeof text, "%.*f", precision, v);
+  return text;
+}
+
+/// The point's mission as a mission document (`hector run` takes it), its aircraft field the
+/// bundled aircraft path.
+std::string PointMissionDocument(const mission::PayloadRangePoint& p, const std::string& aircraft,
+                                 const std::string& mass_model) {
+  if (p.mission.tasks.empty()) return "";
+  mission::MissionDocumentInfo info;
+  info.aircraft = aircraft;
+  info.description = "payload-range point: payload " + Fixed(p.payload_kg, 3) +
+                     " kg, take-off fuel " + Fixed(p.fuel_kg, 3) + " kg (" + p.limited_by +
+                     "), mass model " + mass_model;
+  info.provenance = {{"hector payload-range",
+                      "built by the study (issue 14 item 3); " +
+                          std::string(p.converged ? "converged" : "NOT converged: ") +
+                          (p.converged ? "" : p.reason)}};
+  info.comments = {
+      "Written by `hector payload-range` (" + std::string(Version()) + "): one point of the",
+      "payload-range study, a mission like any other (`hector run FILE --in-process`).",
+      "Climb at Vbe " + Fixed(p.climb_speed_kt, 3) + " kt, cruise at Vbr " +
+          Fixed(p.cruise_speed_kt, 3) + " kt of the mean AUM " + Fixed(p.mean_aum_kg, 3) +
+          " kg; range " + Fixed(p.range_km, 4) + " km, burn " + Fixed(p.fuel_burn_kg, 4) + " kg."};
+  return mission::FormatMissionDocument(p.mission, info);
+}
+
+void RunPayloadRangeKind(const LoadedStudy& study, const mission::MissionPorts& ports,
+                         const StudyProgressFn& progress, StudyResult& result) {
+  auto on_point = [&progress](const mission::PayloadRangeProgress& p) {
+    if (p.point_done && progress) progress(p.point, p.point_count);
+  };
+  result.payload_range =
+      mission::RunPayloadRange({ports.trim, ports.engine, nullptr}, study.payload_range, on_point);
+  for (const auto& p : result.payload_range->points) {
+    result.mission_documents.push_back(
+        PointMissionDocument(p, study.aircraft_ref.name(), study.payload_range.mass_model));
+  }
+}
+
 /// The study kinds: header kind, document type, whether the emissions model is needed, the
 /// aircraft the document names (validating it), its loader and its run.
 struct StudyKind {
@@ -114,6 +201,8 @@ const std::vector<StudyKind>& StudyKinds() {
   static const std::vector<StudyKind> kKinds = {
       {kPerformanceStudyKind, "hector.doc.PerformanceStudy", false, PerformanceAircraft,
        LoadPerformance, RunPerformance},
+      {kPayloadRangeStudyKind, "hector.doc.PayloadRangeStudy", false, PayloadRangeAircraft,
+       LoadPayloadRange, RunPayloadRangeKind},
   };
   return kKinds;
 }
@@ -277,6 +366,8 @@ StudyResult RunStudy(const LoadedStudy& study, const mission::MissionPorts& port
   CancellableTrimPort trim(*ports.trim, cancel);
   CancellableEnginePort engine(*ports.engine, cancel);
   kind.run(study, {&trim, &engine, ports.emissions}, progress, result);
+  // A study whose model outcomes are kept as results (payload-range points) still stops here.
+  if (cancel != nullptr && cancel->load()) throw std::runtime_error("cancelled");
   auto& p = result.provenance;
   p.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   p.strings["hector_version"] = std::string(Version());

@@ -6,8 +6,10 @@
 //
 // Study kinds are dispatched on the study document's header kind through one table
 // (study_job.cpp, StudyKinds()): a kind names its document type, whether it needs the emissions
-// model, and its run function; its result is one member of hector.doc.StudyResultMsg. A new kind
-// (payload-range) is a table entry, a run function and a result member.
+// model, and its run function; its result is one member of hector.doc.StudyResultMsg. Kinds:
+// performance-study (mission::RunPerformanceStudy) and payload-range-study
+// (mission::RunPayloadRange, its points in flight together, each point's mission returned as a
+// mission document).
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -17,6 +19,7 @@
 #include <vector>
 
 #include "hector/mission/mission_result.hpp"
+#include "hector/mission/payload_range.hpp"
 #include "hector/mission/performance.hpp"
 #include "hector/mission/ports.hpp"
 #include "hector/proto/bundle.pb.h"
@@ -25,6 +28,7 @@
 namespace hector::job {
 
 inline constexpr const char* kPerformanceStudyKind = "performance-study";
+inline constexpr const char* kPayloadRangeStudyKind = "payload-range-study";
 
 /// The study document `study_text` (named `study_name`: its path, or "<flags>" when built in
 /// memory; the base of its relative aircraft path) with the aircraft and the aircraft's resolved
@@ -48,6 +52,7 @@ struct LoadedStudy {
   std::vector<LoadedJob::Document> documents;  // what the document holder serves
   bool needs_emissions = false;
   mission::PerformanceStudyRequest performance;  // kind performance-study
+  mission::PayloadRangeRequest payload_range;    // kind payload-range-study
   /// Tasks of the study (progress total).
   int task_count = 0;
 };
@@ -62,6 +67,12 @@ struct StudyResult {
   std::string kind;
   std::string name;
   std::optional<mission::PerformanceStudy> performance;
+  /// Kind payload-range-study. Its points' `mission` carries the name only after a round trip
+  /// through the codec; the missions travel as `mission_documents`.
+  std::optional<mission::PayloadRange> payload_range;
+  /// One mission document per payload-range point (empty: the point built no mission), its
+  /// `aircraft` field the bundled aircraft path (mission_document rebased by the writer).
+  std::vector<std::string> mission_documents;
   mission::Provenance provenance;
 };
 
