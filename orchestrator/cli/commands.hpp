@@ -24,7 +24,7 @@ void AddEngineCommand(CLI::App& app, const dds::CommonFlags& flags, std::functio
 void AddNodeCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
 void AddRunCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
 void AddPerformanceCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
-void AddPayloadRangeCommand(CLI::App& app, std::function<int()>& run);
+void AddPayloadRangeCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
 void AddTopicCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
 
 }  // namespace hector::cli

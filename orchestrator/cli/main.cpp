@@ -26,7 +26,7 @@ int Main(int argc, char** argv) {
   cli::AddTopicCommand(app, flags, run);
   cli::AddRunCommand(app, flags, run);
   cli::AddPerformanceCommand(app, flags, run);
-  cli::AddPayloadRangeCommand(app, run);
+  cli::AddPayloadRangeCommand(app, flags, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

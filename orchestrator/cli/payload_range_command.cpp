@@ -1,9 +1,15 @@
 // `hector payload-range` (issue 14 item 3): the payload–range diagram of an aircraft for one of
 // its mass models, each point a real mission run by the mission loop with the cruise length
 // solved so the mission burns the take-off fuel less the reserve (mission::RunPayloadRange).
-// Runs the models in this process (`--in-process`, no DDS participant); the study through the
-// orchestrator and the services is not wired yet. Writes every point's mission as a mission
-// document `hector run` accepts.
+// `--study FILE` runs a hector.doc.PayloadRangeStudy document; the flags build the same document
+// in memory. The study is bundled with the aircraft and engine documents and runs where missions
+// run: submitted to hector-orchestrator (--services auto|private|existing, as `hector run`), or
+// with --in-process here on the same code (orchestrator/job/study_job) with no DDS participant.
+// Both paths write the table, JSON, CSV, plots and every point's mission document (from the
+// result's mission documents) the same way.
+#include <google/protobuf/text_format.h>
+
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +20,7 @@
 
 #include "commands.hpp"
 #include "hector/common/build_info.hpp"
+#include "hector/common/identity.hpp"
 #include "hector/config/document.hpp"
 #include "hector/config/mass_model.hpp"
 #include "hector/engine/engine_loader.hpp"
@@ -21,8 +28,12 @@
 #include "hector/mission/payload_range.hpp"
 #include "hector/mission/report.hpp"
 #include "hector/proto/aircraft.pb.h"
+#include "hector/proto/mission.pb.h"
+#include "hector/proto/study.pb.h"
 #include "hector/trim/aircraft_loader.hpp"
 #include "mission_job.hpp"
+#include "orchestrator_session.hpp"
+#include "study_job.hpp"
 
 namespace hector::cli {
 
@@ -42,8 +53,16 @@ struct PayloadRangeArgs {
   std::string csv_path;
   std::string plots_dir;
   std::string missions_dir;
+  std::string study;
+  int concurrency = 0;
   bool in_process = false;
+  std::string services = "auto";
+  int replicas = 1;
+  double timeout_s = 600.0;
+  bool quiet = false;
 };
+
+const std::vector<std::string> kRoles = {"trim", "engine", "orchestrator"};
 
 constexpr const char* kName = "hector payload-range";
 
@@ -81,22 +100,34 @@ bool ParsePayloads(const std::string& text, std::vector<double>& out, std::strin
   return true;
 }
 
-std::string Fixed(double v, int precision) {
-  char text[48];
-  std::snprintf(text, sizeof text, "%.*f", precision, v);
-  return text;
+/// The hector.doc.PayloadRangeStudy the flags describe, as document text (validated like a file).
+std::string StudyTextFromFlags(const PayloadRangeArgs& args, const std::vector<double>& payloads) {
+  doc::PayloadRangeStudy s;
+  auto* h = s.mutable_header();
+  h->set_kind(job::kPayloadRangeStudyKind);
+  h->set_name("command-line");
+  h->set_version(1);
+  h->add_provenance()->set_source("hector payload-range flags");
+  s.set_aircraft(args.aircraft);
+  s.set_mass_model(args.mass_model);
+  for (double p : payloads) s.add_payloads_kg(p);
+  s.set_payload_step_kg(args.payload_step_kg);
+  s.set_cruise_altitude_m(args.cruise_altitude_m);
+  s.set_reserve_kg(args.reserve_kg);
+  s.set_cruise_time_step_s(args.cruise_time_step_s);
+  s.set_concurrency(args.concurrency);
+  std::string text;
+  google::protobuf::TextFormat::PrintToString(s, &text);
+  return "# proto-message: hector.doc.PayloadRangeStudy\n" + text;
 }
 
-int Run(const PayloadRangeArgs& args) {
-  if (!args.in_process) {
-    std::fprintf(stderr,
-                 "%s: only --in-process is built so far (the study through the orchestrator and "
-                 "the services is issue 14's next part)\n",
-                 kName);
+/// The flags' own checks, each naming its flag (exit 2); the aircraft's mass model included.
+int CheckFlags(const PayloadRangeArgs& args, std::vector<double>& payloads) {
+  std::string error;
+  if (args.aircraft.empty()) {
+    std::fprintf(stderr, "%s: --aircraft FILE or --study FILE is required\n", kName);
     return kExitUsage;
   }
-  std::vector<double> payloads;
-  std::string error;
   if (!args.payload_kg.empty() && !ParsePayloads(args.payload_kg, payloads, error)) {
     std::fprintf(stderr, "%s: %s\n", kName, error.c_str());
     return kExitUsage;
@@ -121,8 +152,6 @@ int Run(const PayloadRangeArgs& args) {
                  args.cruise_time_step_s);
     return kExitUsage;
   }
-
-  // The aircraft document: its mass block and powerplant.
   auto adoc_loaded = config::LoadDocument(args.aircraft);
   for (const auto& d : adoc_loaded.diagnostics) std::fprintf(stderr, "%s\n", d.ToString().c_str());
   const auto* adoc = dynamic_cast<const doc::Aircraft*>(adoc_loaded.message.get());
@@ -141,72 +170,40 @@ int Run(const PayloadRangeArgs& args) {
                  args.aircraft.c_str());
     return kExitInvalid;
   }
-  const auto ow = config::MassModelOperatingMass_kg(*adoc, args.mass_model);
-  if (!ow) {
+  if (!config::MassModelOperatingMass_kg(*adoc, args.mass_model)) {
     std::fprintf(stderr, "%s: --mass-model '%s' violates: a mass model of %s (%s)\n", kName,
                  args.mass_model.c_str(), args.aircraft.c_str(),
                  config::MassModelNames(*adoc).c_str());
     return kExitUsage;
   }
-  auto loaded = trim::LoadAircraftModel(args.aircraft);
-  for (const auto& d : loaded.diagnostics) std::fprintf(stderr, "%s\n", d.ToString().c_str());
-  if (!loaded.aircraft) return kExitInvalid;
-  if (adoc->powerplant().engine().empty()) {
-    std::fprintf(
-        stderr,
-        "%s: field powerplant.engine violates: a payload-range study needs the engine document\n",
-        args.aircraft.c_str());
-    return kExitInvalid;
+  return kExitOk;
+}
+
+/// A mission document of the result with its `aircraft` field set to `aircraft` (the path from
+/// the directory it is written to); the comment lines before the body are kept.
+std::string RebaseMissionDocument(const std::string& text, const std::string& aircraft) {
+  std::size_t body = 0;
+  while (body < text.size() && text[body] == '#') {
+    const auto eol = text.find('\n', body);
+    if (eol == std::string::npos) break;
+    body = eol + 1;
   }
-  const std::string engine_path =
-      (fs::path(args.aircraft).parent_path() / adoc->powerplant().engine())
-          .lexically_normal()
-          .string();
-  auto engine = engine::LoadEngineModel(engine_path);
-  for (const auto& d : engine.diagnostics) std::fprintf(stderr, "%s\n", d.ToString().c_str());
-  if (!engine.engine) return kExitInvalid;
-
-  const auto aircraft = std::make_shared<const trim::AircraftModel>(*loaded.aircraft);
-  v1::ModelRef aref;
-  aref.kind("aircraft");
-  aref.name(args.aircraft);
-  auto trim_port = job::MakeInProcessTrimPort(aircraft, aref);
-  v1::ModelRef eref;
-  eref.kind("engine");
-  eref.name(engine.engine->definition.name);
-  auto engine_port = job::MakeInProcessEnginePort(
-      std::make_shared<const engine::EngineModel>(*engine.engine), eref);
-
-  mission::PayloadRangeRequest rq;
-  rq.mass_model = args.mass_model;
-  rq.aircraft_path = args.aircraft;
-  auto& lim = rq.aircraft;  // as LoadJob fills them for a mission (mission_job.cpp)
-  lim.operating_mass_kg = *ow;
-  lim.max_takeoff_mass_kg = aircraft->max_takeoff_mass_kg;
-  lim.usable_fuel_kg = adoc->usable_fuel_capacity_kg();
-  lim.engine_count = aircraft->power.engine_count;
-  lim.power_available_per_engine_W = aircraft->power.power_available_per_engine_W;
-  lim.design_power_per_engine_W = engine.engine->references.shaft_power_W;
-  lim.foca_max_power_per_engine_W = engine.engine->references.shaft_power_W;
-  rq.payloads_kg = payloads;
-  rq.payload_step_kg = args.payload_step_kg;
-  rq.cruise_altitude_agl_m = args.cruise_altitude_m;
-  rq.reserve_kg = args.reserve_kg;
-  rq.cruise_time_step_s = args.cruise_time_step_s;
-  std::string why;
-  if (!rq.IsValid(&why)) {
-    std::fprintf(stderr, "%s: %s\n", kName, why.c_str());
-    return kExitUsage;
+  doc::Mission m;
+  if (!google::protobuf::TextFormat::ParseFromString(text.substr(body), &m)) {
+    throw std::runtime_error("a mission document of the result does not parse");
   }
+  m.set_aircraft(aircraft);
+  std::string out;
+  google::protobuf::TextFormat::Printer printer;
+  printer.PrintToString(m, &out);
+  return text.substr(0, body) + out;
+}
 
-  const mission::MissionPorts ports{trim_port.get(), engine_port.get(), nullptr};
-  const auto study =
-      mission::RunPayloadRange(ports, rq, [](const mission::PayloadRangeProgress& p) {
-        if (p.point_done) {
-          std::fprintf(stderr, "%s: point %d/%d done (payload %g kg)\n", kName, p.point,
-                       p.point_count, p.payload_kg);
-        }
-      });
+int Output(const PayloadRangeArgs& args, const job::LoadedStudy& loaded,
+           const job::StudyResult& result) {
+  const auto& study = *result.payload_range;
+  const auto& rq = loaded.payload_range;
+  const std::string aircraft_path = loaded.aircraft_ref.name();
 
   // The missions, as documents `hector run` accepts.
   std::string missions_dir = args.missions_dir;
@@ -219,29 +216,16 @@ int Run(const PayloadRangeArgs& args) {
     std::error_code ec;
     fs::create_directories(missions_dir, ec);
     const std::string aircraft_rel =
-        fs::relative(fs::absolute(args.aircraft), fs::absolute(missions_dir), ec).string();
+        fs::relative(fs::absolute(aircraft_path), fs::absolute(missions_dir), ec).string();
     for (std::size_t i = 0; i < study.points.size(); ++i) {
       const auto& p = study.points[i];
-      if (p.mission.tasks.empty()) continue;
-      mission::MissionDocumentInfo info;
-      info.aircraft = aircraft_rel.empty() ? fs::absolute(args.aircraft).string() : aircraft_rel;
-      info.description = "payload-range point: payload " + Fixed(p.payload_kg, 3) +
-                         " kg, take-off fuel " + Fixed(p.fuel_kg, 3) + " kg (" + p.limited_by +
-                         "), mass model " + args.mass_model;
-      info.provenance = {
-          {"hector payload-range", "built by the study (issue 14 item 3); " +
-                                       std::string(p.converged ? "converged" : "NOT converged: ") +
-                                       (p.converged ? "" : p.reason)}};
-      info.comments = {
-          "Written by `hector payload-range` (" + std::string(Version()) + "): one point of the",
-          "payload-range study, a mission like any other (`hector run FILE --in-process`).",
-          "Climb at Vbe " + Fixed(p.climb_speed_kt, 3) + " kt, cruise at Vbr " +
-              Fixed(p.cruise_speed_kt, 3) + " kt of the mean AUM " + Fixed(p.mean_aum_kg, 3) +
-              " kg; range " + Fixed(p.range_km, 4) + " km, burn " + Fixed(p.fuel_burn_kg, 4) +
-              " kg."};
+      if (i >= result.mission_documents.size() || result.mission_documents[i].empty()) continue;
       const fs::path file = fs::path(missions_dir) / (p.mission.name + ".textproto");
       try {
-        mission::WriteTextFile(file, mission::FormatMissionDocument(p.mission, info));
+        mission::WriteTextFile(
+            file, RebaseMissionDocument(result.mission_documents[i],
+                                        aircraft_rel.empty() ? fs::absolute(aircraft_path).string()
+                                                             : aircraft_rel));
       } catch (const std::exception& e) {
         std::fprintf(stderr, "%s: %s\n", kName, e.what());
         return kExitInvalid;
@@ -304,6 +288,8 @@ int Run(const PayloadRangeArgs& args) {
                                 {"residual", p.residual},
                                 {"mean_aum_kg", p.mean_aum_kg},
                                 {"segments", p.segments},
+                                {"trim_points", p.trim_points},
+                                {"engine_points", p.engine_points},
                                 {"wall_time_s", p.wall_time_s}};
     if (!mission_files[i].empty()) {
       std::error_code ec;
@@ -325,17 +311,38 @@ int Run(const PayloadRangeArgs& args) {
   }
   out["converged"] = study.converged;
   out["message"] = study.message;
-  out["provenance"] = {{"hector_version", std::string(Version())},
-                       {"aircraft", args.aircraft},
-                       {"engine", engine_path},
-                       {"services", "in-process"},
-                       {"time_step_s", rq.time_step_s},
-                       {"cruise_time_step_s", rq.cruise_time_step_s},
-                       {"tolerance", rq.tolerance},
-                       {"missions", study.missions},
-                       {"trim_points", study.trim_points},
-                       {"engine_points", study.engine_points},
-                       {"wall_time_s", study.wall_time_s}};
+  const auto& prov = result.provenance;
+  nlohmann::ordered_json pj;
+  pj["hector_version"] = prov.strings.count("hector_version") ? prov.strings.at("hector_version") : "";
+  pj["aircraft"] = aircraft_path;
+  pj["engine"] = loaded.engine_ref.name();
+  pj["services"] = prov.strings.count("services") ? prov.strings.at("services") : "";
+  pj["study"] = result.name;
+  pj["study_kind"] = result.kind;
+  pj["models"] = prov.models;
+  for (const auto& [k, v] : prov.strings) {
+    if (!pj.contains(k)) pj[k] = v;
+  }
+  for (const auto& [k, v] : prov.numbers) pj[k] = v;
+  pj["time_step_s"] = rq.time_step_s;
+  pj["cruise_time_step_s"] = rq.cruise_time_step_s;
+  pj["tolerance"] = rq.tolerance;
+  pj["concurrency"] = rq.concurrency;
+  pj["missions"] = study.missions;
+  pj["trim_points"] = study.trim_points;
+  pj["engine_points"] = study.engine_points;
+  pj["wall_time_s"] = study.wall_time_s;
+  pj["trim_requests"] = prov.trim_counters.requests;
+  pj["engine_requests"] = prov.engine_counters.requests;
+  pj["max_trim_requests_in_flight"] = prov.trim_counters.max_in_flight;
+  pj["service_records"] = nlohmann::ordered_json::array();
+  for (const auto& sr : prov.services) {
+    pj["service_records"].push_back({{"service", sr.service},
+                                     {"instance_id", sr.instance_id},
+                                     {"requests", sr.requests},
+                                     {"points", sr.points}});
+  }
+  out["provenance"] = pj;
   if (!args.json_path.empty()) {
     std::ofstream f(args.json_path);
     if (!(f << out.dump(2) << "\n")) {
@@ -360,22 +367,100 @@ int Run(const PayloadRangeArgs& args) {
       return kExitInvalid;
     }
   }
+  std::fflush(stdout);
   return study.converged ? kExitOk : kExitInvalid;
+}
+
+void Progress(bool quiet, const std::string& text) { ProgressLine(kName, quiet, text); }
+
+int Run(const PayloadRangeArgs& args, const dds::CommonFlags& flags) {
+  const std::string run_id = RandomUuid();
+  doc::MissionBundle bundle;
+  try {
+    if (!args.study.empty()) {
+      bundle = job::BuildStudyBundleFromFile(args.study, run_id);
+    } else {
+      std::vector<double> payloads;
+      if (const int code = CheckFlags(args, payloads); code != kExitOk) return code;
+      bundle = job::BuildStudyBundle("<flags>", StudyTextFromFlags(args, payloads), run_id);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", kName, e.what());
+    return kExitInvalid;
+  }
+  job::LoadedStudy loaded;
+  try {
+    loaded = job::LoadStudy(bundle);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", kName, e.what());
+    return kExitInvalid;
+  }
+  if (loaded.kind != job::kPayloadRangeStudyKind) {
+    std::fprintf(stderr, "%s: %s is a %s document, not a payload-range study\n", kName,
+                 args.study.c_str(), loaded.kind.c_str());
+    return kExitInvalid;
+  }
+  const auto started = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  };
+  job::StudyResult result;
+  if (args.in_process) {
+    auto trim = job::MakeInProcessTrimPort(loaded.aircraft, loaded.aircraft_ref);
+    auto engine = job::MakeInProcessEnginePort(loaded.engine, loaded.engine_ref);
+    result = job::RunStudy(loaded, {trim.get(), engine.get(), nullptr}, [&](int done, int total) {
+      Progress(args.quiet,
+               job::DescribeStudyProgress(loaded, done, total, trim->counters().points, elapsed()));
+    });
+    result.provenance.strings["services"] = "in-process";
+    result.provenance.strings["run_id"] = run_id;
+    result.provenance.services.push_back(
+        {"trim", "in-process", trim->counters().requests, trim->counters().points});
+    result.provenance.services.push_back(
+        {"engine", "in-process", engine->counters().requests, engine->counters().points});
+  } else {
+    try {
+      auto session = OpenServices(args.services, args.replicas, flags, run_id, kRoles,
+                                  [&args](const std::string& t) { Progress(args.quiet, t); });
+      result = job::ParseStudyResult(
+          SubmitAndFetch(*session.participant, bundle, args.timeout_s,
+                         [&args](const std::string& t) { Progress(args.quiet, t); }));
+      result.provenance.strings["namespace"] = session.use.namespace_name;
+      const int killed = session.Close();
+      if (killed > 0) std::fprintf(stderr, "%s: %d service(s) needed SIGKILL\n", kName, killed);
+    } catch (const std::exception& e) {
+      if (!args.quiet && StderrIsTerminal()) std::fputs("\n", stderr);
+      std::fprintf(stderr, "%s: %s\n", kName, e.what());
+      return kExitInvalid;
+    }
+  }
+  result.provenance.numbers["client_wall_time_s"] = elapsed();
+  if (!args.quiet && StderrIsTerminal()) std::fputs("\n", stderr);
+  if (!result.payload_range) {
+    std::fprintf(stderr, "%s: the result is a %s, not a payload-range study\n", kName,
+                 result.kind.c_str());
+    return kExitInvalid;
+  }
+  return Output(args, loaded, result);
 }
 
 }  // namespace
 
-void AddPayloadRangeCommand(CLI::App& app, std::function<int()>& run) {
+void AddPayloadRangeCommand(CLI::App& app, const dds::CommonFlags& flags,
+                            std::function<int()>& run) {
   auto args = std::make_shared<PayloadRangeArgs>();
   auto* cmd = app.add_subcommand(
       "payload-range",
       "payload-range diagram: each point a mission burning the take-off fuel less the reserve");
-  cmd->add_option("--aircraft", args->aircraft,
-                  "aircraft document (its mass block and powerplant.engine)")
-      ->required();
-  cmd->add_option("--mass-model", args->mass_model,
-                  "mass model of the aircraft's mass block (paper | flight-manual)")
-      ->capture_default_str();
+  auto* study =
+      cmd->add_option("--study", args->study, "a hector.doc.PayloadRangeStudy document");
+  std::vector<CLI::Option*> defining;
+  defining.push_back(cmd->add_option("--aircraft", args->aircraft,
+                                     "aircraft document (its mass block and powerplant.engine)"));
+  defining.push_back(
+      cmd->add_option("--mass-model", args->mass_model,
+                      "mass model of the aircraft's mass block (paper | flight-manual)")
+          ->capture_default_str());
   auto* list =
       cmd->add_option("--payload-kg", args->payload_kg,
                       "payloads, kg (comma-separated; default 11 from 0 to the maximum payload)");
@@ -383,21 +468,40 @@ void AddPayloadRangeCommand(CLI::App& app, std::function<int()>& run) {
                                "payloads every S kg from 0 below the maximum payload");
   list->excludes(step);
   step->excludes(list);
-  cmd->add_option("--cruise-altitude-m", args->cruise_altitude_m,
-                  "cruise altitude above the take-off point, m")
-      ->capture_default_str();
-  cmd->add_option("--reserve-kg", args->reserve_kg, "fixed fuel reserve, kg")
-      ->capture_default_str();
-  cmd->add_option("--cruise-time-step-s", args->cruise_time_step_s,
-                  "segment length of the cruise leg, s (written into each mission)")
-      ->capture_default_str();
+  defining.push_back(list);
+  defining.push_back(step);
+  defining.push_back(cmd->add_option("--cruise-altitude-m", args->cruise_altitude_m,
+                                     "cruise altitude above the take-off point, m")
+                         ->capture_default_str());
+  defining.push_back(cmd->add_option("--reserve-kg", args->reserve_kg, "fixed fuel reserve, kg")
+                         ->capture_default_str());
+  defining.push_back(
+      cmd->add_option("--cruise-time-step-s", args->cruise_time_step_s,
+                      "segment length of the cruise leg, s (written into each mission)")
+          ->capture_default_str());
+  defining.push_back(
+      cmd->add_option("--concurrency", args->concurrency,
+                      "payload points in flight together (0 = the study default, 8)")
+          ->check(CLI::Range(0, 256))
+          ->capture_default_str());
+  for (auto* o : defining) study->excludes(o);
   cmd->add_option("--json", args->json_path,
                   "write the study as JSON (missions beside it unless --missions)");
   cmd->add_option("--csv", args->csv_path, "write one row per point as CSV");
   cmd->add_option("--plots", args->plots_dir, "write the payload-range diagram (gnuplot SVG) here");
   cmd->add_option("--missions", args->missions_dir, "write each point's mission document here");
   cmd->add_flag("--in-process", args->in_process, "run the models here (no DDS participant)");
-  cmd->callback([&run, args] { run = [args] { return Run(*args); }; });
+  cmd->add_option("--services", args->services,
+                  "auto (use a complete ready set, else start a private one) | private | existing")
+      ->check(CLI::IsMember({"auto", "private", "existing"}))
+      ->capture_default_str();
+  cmd->add_option("--replicas", args->replicas, "replicas of each service in a private set")
+      ->check(CLI::Range(1, 8))
+      ->capture_default_str();
+  cmd->add_option("--timeout", args->timeout_s, "seconds for the whole study through the services")
+      ->capture_default_str();
+  cmd->add_flag("--quiet", args->quiet, "no progress line on stderr");
+  cmd->callback([&run, &flags, args] { run = [&flags, args] { return Run(*args, flags); }; });
 }
 
 }  // namespace hector::cli

@@ -1,6 +1,6 @@
 // `hector payload-range` usage errors (issue 14 item 3): a bad --mass-model names the models the
-// aircraft has, a bad payload list names the item, without --in-process the command says the
-// services path is not built; every one exits 2 (usage) as the other commands do.
+// aircraft has, a bad payload list names the item, bad service flags name the flag; every one
+// exits 2 (usage) as the other commands do (a study document of another kind: 1).
 #include <gtest/gtest.h>
 
 #include "process.hpp"
@@ -45,10 +45,23 @@ TEST(CliPayloadRange, BadStudySettingsNameTheFlag) {
   EXPECT_NE(r.err.find("--reserve-kg -1 violates: reserve >= 0 kg"), std::string::npos) << r.err;
 }
 
-TEST(CliPayloadRange, ServicesPathNotBuiltYet) {
-  const auto r = PayloadRange({});
+TEST(CliPayloadRange, ServiceFlagsAndStudyKindAreChecked) {
+  auto r = PayloadRange({"--services", "somewhere"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("only --in-process is built so far"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--services"), std::string::npos) << r.err;
+  r = PayloadRange({"--replicas", "0", "--services", "private"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--replicas"), std::string::npos) << r.err;
+  // A study document of another kind is named as such.
+  r = RunCommand({BinPath("hector"), "payload-range", "--study",
+                  SourcePath("data/studies/bo105-performance.textproto"), "--in-process"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("is a performance-study document, not a payload-range study"), std::string::npos)
+      << r.err;
+  // Neither a study nor an aircraft.
+  r = RunCommand({BinPath("hector"), "payload-range", "--in-process"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--aircraft FILE or --study FILE is required"), std::string::npos) << r.err;
 }
 
 }  // namespace

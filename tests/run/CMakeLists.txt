@@ -16,6 +16,14 @@ add_dependencies(mission_validation_test hector)
 hector_gtest(study_codec_test unit TIMEOUT 120 SOURCES study_codec_test.cpp LIBS hector_mission_job)
 hector_gtest(study_document_test unit SOURCES study_document_test.cpp LIBS hector_mission_config)
 add_dependencies(study_document_test hector)
+# The payload-range study kind (issue 14 item 4): codec, document, concurrency (unit); through
+# private services with two replicas and with a replica killed (integration).
+hector_gtest(payload_range_study_test unit TIMEOUT 240 SOURCES payload_range_study_test.cpp
+             LIBS hector_mission_job)
+add_dependencies(payload_range_study_test hector)
+hector_gtest(payload_range_service_test integration DOMAIN 16 LOCK TIMEOUT 300
+             SOURCES payload_range_service_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(payload_range_service_test hector hector-trim hector-engine hector-orchestrator)
 hector_gtest(study_service_test integration DOMAIN 15 LOCK TIMEOUT 240
              SOURCES study_service_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(study_service_test hector hector-trim hector-engine hector-orchestrator)
