@@ -223,9 +223,9 @@ int Output(const PayloadRangeArgs& args, const job::LoadedStudy& loaded,
       const fs::path file = fs::path(missions_dir) / (p.mission.name + ".textproto");
       try {
         mission::WriteTextFile(
-            file, RebaseMissionDocument(result.mission_documents[i],
-                                        aircraft_rel.empty() ? fs::absolute(aircraft_path).string()
-                                                             : aircraft_rel));
+            file, RebaseMissionDocument(
+                      result.mission_documents[i],
+                      aircraft_rel.empty() ? fs::absolute(aircraft_path).string() : aircraft_rel));
       } catch (const std::exception& e) {
         std::fprintf(stderr, "%s: %s\n", kName, e.what());
         return kExitInvalid;
@@ -313,7 +313,8 @@ int Output(const PayloadRangeArgs& args, const job::LoadedStudy& loaded,
   out["message"] = study.message;
   const auto& prov = result.provenance;
   nlohmann::ordered_json pj;
-  pj["hector_version"] = prov.strings.count("hector_version") ? prov.strings.at("hector_version") : "";
+  pj["hector_version"] =
+      prov.strings.count("hector_version") ? prov.strings.at("hector_version") : "";
   pj["aircraft"] = aircraft_path;
   pj["engine"] = loaded.engine_ref.name();
   pj["services"] = prov.strings.count("services") ? prov.strings.at("services") : "";
@@ -452,8 +453,7 @@ void AddPayloadRangeCommand(CLI::App& app, const dds::CommonFlags& flags,
   auto* cmd = app.add_subcommand(
       "payload-range",
       "payload-range diagram: each point a mission burning the take-off fuel less the reserve");
-  auto* study =
-      cmd->add_option("--study", args->study, "a hector.doc.PayloadRangeStudy document");
+  auto* study = cmd->add_option("--study", args->study, "a hector.doc.PayloadRangeStudy document");
   std::vector<CLI::Option*> defining;
   defining.push_back(cmd->add_option("--aircraft", args->aircraft,
                                      "aircraft document (its mass block and powerplant.engine)"));
@@ -479,11 +479,10 @@ void AddPayloadRangeCommand(CLI::App& app, const dds::CommonFlags& flags,
       cmd->add_option("--cruise-time-step-s", args->cruise_time_step_s,
                       "segment length of the cruise leg, s (written into each mission)")
           ->capture_default_str());
-  defining.push_back(
-      cmd->add_option("--concurrency", args->concurrency,
-                      "payload points in flight together (0 = the study default, 8)")
-          ->check(CLI::Range(0, 256))
-          ->capture_default_str());
+  defining.push_back(cmd->add_option("--concurrency", args->concurrency,
+                                     "payload points in flight together (0 = the study default, 8)")
+                         ->check(CLI::Range(0, 256))
+                         ->capture_default_str());
   for (auto* o : defining) study->excludes(o);
   cmd->add_option("--json", args->json_path,
                   "write the study as JSON (missions beside it unless --missions)");

@@ -59,7 +59,8 @@ void ExpectSameValues(const json& a, const json& b, const std::string& where) {
     }
   } else if (a.is_array()) {
     ASSERT_EQ(a.size(), b.size()) << where;
-    for (std::size_t i = 0; i < a.size(); ++i) ExpectSameValues(a[i], b[i], where + "[" + std::to_string(i) + "]");
+    for (std::size_t i = 0; i < a.size(); ++i)
+      ExpectSameValues(a[i], b[i], where + "[" + std::to_string(i) + "]");
   } else if (a.is_number()) {
     const double x = a.get<double>(), y = b.get<double>();
     EXPECT_NEAR(x, y, 1e-9 * std::max(1.0, std::abs(x))) << where;
@@ -95,9 +96,9 @@ void ExpectSameMissions(const std::string& a, const std::string& b) {
 TEST(PayloadRangeService, PrivateServicesWithTwoReplicasEqualInProcess) {
   auto dir = MakeTempDir();
   auto in = RunInProcess(dir);
-  auto r = RunCommand({BinPath("hector"), "payload-range", "--study", Study(), "--services", "private",
-                       "--replicas", "2", "--domain-id", std::to_string(TestDomain()), "--json",
-                       dir + "/svc.json", "--missions", dir + "/svc-missions"},
+  auto r = RunCommand({BinPath("hector"), "payload-range", "--study", Study(), "--services",
+                       "private", "--replicas", "2", "--domain-id", std::to_string(TestDomain()),
+                       "--json", dir + "/svc.json", "--missions", dir + "/svc-missions"},
                       240s);
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   auto svc = ReadJson(dir + "/svc.json");
@@ -111,13 +112,16 @@ TEST(PayloadRangeService, PrivateServicesWithTwoReplicasEqualInProcess) {
     if (s["service"] == "trim" && s["requests"].get<double>() > 0) trims.insert(s["instance_id"]);
   }
   EXPECT_EQ(trims.size(), 2u) << "both trim replicas served: " << svc["provenance"].dump();
-  EXPECT_NE(r.err.find("payload-range-study small-payload-range tasks "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("payload-range-study small-payload-range tasks "), std::string::npos)
+      << r.err;
   EXPECT_NE(r.err.find("tasks 5/5 "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(" ETA "), std::string::npos) << r.err;
   // The same table on stdout.
-  auto rin = RunCommand({BinPath("hector"), "payload-range", "--study", Study(), "--in-process", "--quiet"}, 240s);
+  auto rin = RunCommand(
+      {BinPath("hector"), "payload-range", "--study", Study(), "--in-process", "--quiet"}, 240s);
   ASSERT_EQ(rin.exit_code, 0) << rin.err;
-  EXPECT_EQ(rin.out.substr(0, rin.out.rfind("max payload")), r.out.substr(0, r.out.rfind("max payload")));
+  EXPECT_EQ(rin.out.substr(0, rin.out.rfind("max payload")),
+            r.out.substr(0, r.out.rfind("max payload")));
 }
 
 TEST(PayloadRangeService, ATrimReplicaKilledMidStudyChangesNothing) {
@@ -131,8 +135,13 @@ TEST(PayloadRangeService, ATrimReplicaKilledMidStudyChangesNothing) {
     for (int i = 0; i < 2; ++i) {
       SpawnOptions so;
       so.stderr_path = dir + "/" + role + std::to_string(i) + ".log";
-      std::vector<std::string> argv = {BinPath("hector-" + role), "--domain-id", domain, "--namespace",
-                                       ns, "--instance-name", role + "-" + std::to_string(i) + "-" + ns};
+      std::vector<std::string> argv = {BinPath("hector-" + role),
+                                       "--domain-id",
+                                       domain,
+                                       "--namespace",
+                                       ns,
+                                       "--instance-name",
+                                       role + "-" + std::to_string(i) + "-" + ns};
       if (role == "trim" && i == 0) {
         // SIGKILL after 200 requests: inside the maximum-payload search or the first points.
         argv.push_back("--test-crash-after");
@@ -145,9 +154,9 @@ TEST(PayloadRangeService, ATrimReplicaKilledMidStudyChangesNothing) {
   so.stderr_path = dir + "/orchestrator.log";
   children.push_back(ChildProcess::Spawn(
       {BinPath("hector-orchestrator"), "--domain-id", domain, "--namespace", ns}, so));
-  auto r = RunCommand({BinPath("hector"), "payload-range", "--study", Study(), "--services", "existing",
-                       "--quiet", "--domain-id", domain, "--namespace", ns, "--json", dir + "/svc.json",
-                       "--missions", dir + "/svc-missions"},
+  auto r = RunCommand({BinPath("hector"), "payload-range", "--study", Study(), "--services",
+                       "existing", "--quiet", "--domain-id", domain, "--namespace", ns, "--json",
+                       dir + "/svc.json", "--missions", dir + "/svc-missions"},
                       240s);
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   auto svc = ReadJson(dir + "/svc.json");

@@ -30,11 +30,16 @@ struct Values {
   double D() {
     ++k;
     switch (k % 7) {
-      case 0: return -0.0;
-      case 1: return std::numeric_limits<double>::denorm_min() * k;
-      case 2: return std::bit_cast<double>(0x7ff8000000000000ull | static_cast<std::uint64_t>(k));
-      case 3: return 1e300 * k;
-      default: return std::nextafter(k / 3.0, 1e9);
+      case 0:
+        return -0.0;
+      case 1:
+        return std::numeric_limits<double>::denorm_min() * k;
+      case 2:
+        return std::bit_cast<double>(0x7ff8000000000000ull | static_cast<std::uint64_t>(k));
+      case 3:
+        return 1e300 * k;
+      default:
+        return std::nextafter(k / 3.0, 1e9);
     }
   }
   int I() { return ++k; }
@@ -87,7 +92,8 @@ mission::PayloadRange EveryFieldSet(bool corner, Values& v) {
 
 #define EXPECT_BITS(a, b) EXPECT_EQ(Bits(a), Bits(b)) << #a
 
-void ExpectSame(const mission::PayloadRange& a, const mission::PayloadRange& b, bool wall_times = true) {
+void ExpectSame(const mission::PayloadRange& a, const mission::PayloadRange& b,
+                bool wall_times = true) {
   EXPECT_EQ(a.mass_model, b.mass_model);
   EXPECT_BITS(a.operating_mass_kg, b.operating_mass_kg);
   EXPECT_BITS(a.max_takeoff_mass_kg, b.max_takeoff_mass_kg);
@@ -124,7 +130,8 @@ void ExpectSame(const mission::PayloadRange& a, const mission::PayloadRange& b, 
   }
   EXPECT_BITS(a.max_payload_kg, b.max_payload_kg);
   EXPECT_BITS(a.max_range_km, b.max_range_km);
-  ASSERT_EQ(a.fuel_capacity_corner_payload_kg.has_value(), b.fuel_capacity_corner_payload_kg.has_value());
+  ASSERT_EQ(a.fuel_capacity_corner_payload_kg.has_value(),
+            b.fuel_capacity_corner_payload_kg.has_value());
   if (a.fuel_capacity_corner_payload_kg) {
     EXPECT_BITS(*a.fuel_capacity_corner_payload_kg, *b.fuel_capacity_corner_payload_kg);
   }
@@ -145,7 +152,8 @@ TEST(PayloadRangeStudyCodec, EveryFieldComesBackBitIdentical) {
     r.kind = kPayloadRangeStudyKind;
     r.name = "every-field";
     r.payload_range = EveryFieldSet(corner, v);
-    r.mission_documents = {"# proto-message: hector.doc.Mission\nheader { name: \"a\" }\n", "", v.S()};
+    r.mission_documents = {"# proto-message: hector.doc.Mission\nheader { name: \"a\" }\n", "",
+                           v.S()};
     r.provenance.strings["services"] = "dds";
     const auto back = ParseStudyResult(SerializeStudyResult(r));
     EXPECT_EQ(back.kind, r.kind);
@@ -197,7 +205,8 @@ TEST(PayloadRangeStudyDocument, DefaultsApply) {
   const auto path = Write(dir, "min.textproto",
                           "# proto-message: hector.doc.PayloadRangeStudy\n"
                           "header { kind: \"payload-range-study\" name: \"min\" version: 1 }\n"
-                          "aircraft: \"" + test::SourcePath("data/aircraft/bo105.textproto") + "\"\n");
+                          "aircraft: \"" +
+                              test::SourcePath("data/aircraft/bo105.textproto") + "\"\n");
   const auto loaded = mission::LoadPayloadRangeStudy(path);
   ASSERT_TRUE(loaded.study.has_value());
   EXPECT_EQ(loaded.study->mass_model, "paper");
@@ -208,16 +217,16 @@ TEST(PayloadRangeStudyDocument, DefaultsApply) {
 }
 
 const char* kBad =
-    "# proto-message: hector.doc.PayloadRangeStudy\n"     // 1
+    "# proto-message: hector.doc.PayloadRangeStudy\n"          // 1
     "header { kind: \"mission\" name: \"bad\" version: 1 }\n"  // 2
-    "aircraft: \"%AIRCRAFT%\"\n"                          // 3
-    "mass_model: \"brochure\"\n"                          // 4
-    "payloads_kg: [0, -5]\n"                              // 5
-    "payload_step_kg: 50\n"                               // 6
-    "cruise_altitude_m: 2\n"                              // 7
-    "reserve_kg: -1\n"                                    // 8
-    "cruise_time_step_s: 900\n"                           // 9
-    "concurrency: 1000\n";                                // 10
+    "aircraft: \"%AIRCRAFT%\"\n"                               // 3
+    "mass_model: \"brochure\"\n"                               // 4
+    "payloads_kg: [0, -5]\n"                                   // 5
+    "payload_step_kg: 50\n"                                    // 6
+    "cruise_altitude_m: 2\n"                                   // 7
+    "reserve_kg: -1\n"                                         // 8
+    "cruise_time_step_s: 900\n"                                // 9
+    "concurrency: 1000\n";                                     // 10
 
 TEST(PayloadRangeStudyDocument, EveryViolationIsLocated) {
   const auto dir = test::MakeTempDir();
@@ -229,11 +238,19 @@ TEST(PayloadRangeStudyDocument, EveryViolationIsLocated) {
   std::vector<std::string> got;
   for (const auto& d : loaded.diagnostics) got.push_back(d.ToString());
   const std::vector<std::string> want = {
-      path + ":2:10: header.kind: value \"mission\" violates: kind must be \"payload-range-study\" for this document type",
-      path + ":4:1: mass_model: value \"brochure\" violates: a mass model of the aircraft (paper | flight-manual; \"\" = paper)",
+      path +
+          ":2:10: header.kind: value \"mission\" violates: kind must be \"payload-range-study\" "
+          "for this document type",
+      path +
+          ":4:1: mass_model: value \"brochure\" violates: a mass model of the aircraft (paper | "
+          "flight-manual; \"\" = paper)",
       path + ":5:1: payloads_kg[1]: value -5 violates: 0 <= payloads_kg <= 100000",
-      path + ":6:1: payload_step_kg: value 50 violates: payload_step_kg is 0 when payloads_kg lists the payloads (one or the other)",
-      path + ":7:1: cruise_altitude_m: value 2 violates: 3 < cruise_altitude_m <= 6000 (above the 3 m hover height; 0 = 200)",
+      path +
+          ":6:1: payload_step_kg: value 50 violates: payload_step_kg is 0 when payloads_kg lists "
+          "the payloads (one or the other)",
+      path +
+          ":7:1: cruise_altitude_m: value 2 violates: 3 < cruise_altitude_m <= 6000 (above the 3 m "
+          "hover height; 0 = 200)",
       path + ":8:1: reserve_kg: value -1 violates: 0 <= reserve_kg <= 10000",
       path + ":9:1: cruise_time_step_s: value 900 violates: 0 <= cruise_time_step_s <= 600",
       path + ":10:1: concurrency: value 1000 violates: 0 <= concurrency <= 256",
@@ -246,12 +263,14 @@ TEST(PayloadRangeStudyDocument, EveryViolationIsLocated) {
   // `hector validate` and `hector payload-range --study` report them before any model runs.
   auto r = test::RunCommand({test::BinPath("hector"), "validate", path});
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find(path + ":10:1: concurrency: value 1000 violates"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(path + ":10:1: concurrency: value 1000 violates"), std::string::npos)
+      << r.err;
   r = test::RunCommand({test::BinPath("hector"), "payload-range", "--study", path, "--in-process"});
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find(path + ":7:1: cruise_altitude_m: value 2 violates"), std::string::npos) << r.err;
-  r = test::RunCommand({test::BinPath("hector"), "payload-range", "--study", path, "--reserve-kg", "5",
-                        "--in-process"});
+  EXPECT_NE(r.err.find(path + ":7:1: cruise_altitude_m: value 2 violates"), std::string::npos)
+      << r.err;
+  r = test::RunCommand({test::BinPath("hector"), "payload-range", "--study", path, "--reserve-kg",
+                        "5", "--in-process"});
   EXPECT_EQ(r.exit_code, 2) << r.err;  // --study excludes the flags that define a study
 }
 
@@ -259,12 +278,16 @@ TEST(PayloadRangeStudyDocument, EveryViolationIsLocated) {
 StudyResult RunSmallStudy(int concurrency, LoadedStudy* loaded_out = nullptr) {
   const std::string text =
       "# proto-message: hector.doc.PayloadRangeStudy\n"
-      "header { kind: \"payload-range-study\" name: \"codec\" version: 1 provenance { source: \"test\" } }\n"
-      "aircraft: \"" + test::SourcePath("data/aircraft/bo105.textproto") + "\"\n"
+      "header { kind: \"payload-range-study\" name: \"codec\" version: 1 provenance { source: "
+      "\"test\" } }\n"
+      "aircraft: \"" +
+      test::SourcePath("data/aircraft/bo105.textproto") +
+      "\"\n"
       "mass_model: \"flight-manual\"\n"
       "payloads_kg: [150]\n"
       "cruise_time_step_s: 600\n"
-      "concurrency: " + std::to_string(concurrency) + "\n";
+      "concurrency: " +
+      std::to_string(concurrency) + "\n";
   const auto bundle = BuildStudyBundle("<flags>", text, "run-codec");
   const auto study = LoadStudy(bundle);
   if (loaded_out) *loaded_out = study;

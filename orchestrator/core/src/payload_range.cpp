@@ -8,8 +8,8 @@
 #include <exception>
 #include <limits>
 #include <mutex>
-#include <thread>
 #include <sstream>
+#include <thread>
 #include <variant>
 
 #include "hector/common/errors.hpp"
@@ -166,12 +166,13 @@ class Study {
           ReportLocked(0, out.points[i].payload_kg, out.points[i].residual, true);
         } catch (...) {
           errors[i] = std::current_exception();
-          next = unique.size();  // the first failure stops the study (a cancel, a throwing callback)
+          next =
+              unique.size();  // the first failure stops the study (a cancel, a throwing callback)
         }
       }
     };
-    const std::size_t workers =
-        std::min<std::size_t>(static_cast<std::size_t>(std::max(1, req_.concurrency)), unique.size());
+    const std::size_t workers = std::min<std::size_t>(
+        static_cast<std::size_t>(std::max(1, req_.concurrency)), unique.size());
     if (workers <= 1) {
       work();
     } else {

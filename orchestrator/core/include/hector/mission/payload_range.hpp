@@ -110,7 +110,7 @@ struct PayloadRangePoint {
   double residual = 0.0;      // (burn + reserve - F) / (burn + reserve) of the last mission
   double mean_aum_kg = 0.0;   // the mass Vbr was taken at
   int segments = 0;           // of the point's mission
-  int trim_points = 0;        // all missions of the point (its own requests, whatever runs beside it)
+  int trim_points = 0;  // all missions of the point (its own requests, whatever runs beside it)
   int engine_points = 0;
   double wall_time_s = 0.0;
   Mission mission;  // the point's mission (reserve fixed, mass model named): runs as any mission
