@@ -17,6 +17,8 @@ packages=(
   libprotobuf-dev protobuf-compiler libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev
   # SHA-256 of model documents (models travel by hash)
   libssl-dev
+  # the orchestrator's durable job store (issue 15)
+  libsqlite3-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   # test support: procps (pgrep/ps in tests), python3 for the JSON checks in shell tests

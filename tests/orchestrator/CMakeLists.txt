@@ -53,3 +53,7 @@ hector_gtest(payload_range_validation_test validation TIMEOUT 900
 add_dependencies(payload_range_validation_test hector)
 # The mission document writer (the study's missions) against the loader.
 hector_gtest(mission_writer_test unit SOURCES mission_writer_test.cpp LIBS hector_mission_config)
+
+# The durable job store (issue 15 item 2): state machine, round trip, recovery, retention, a store
+# written by a killed process.
+hector_gtest(job_store_test unit SOURCES job_store_test.cpp LIBS hector_job_store)
