@@ -63,6 +63,11 @@ void RunRegistry::Worker() {
     if (!error.empty()) {
       run->state = run->cancel ? "cancelled" : "failed";
       run->error = error;
+    } else if (run->cancel) {
+      // The mission loop stops between requests and returns a partial result marked cancelled:
+      // the run ends cancelled and that partial result is never served as a result (issue 15).
+      run->state = "cancelled";
+      run->error = "cancelled while running; the partial result is discarded";
     } else {
       run->state = "done";
       run->result_sha256 = Sha256Hex(result);

@@ -106,5 +106,27 @@ TEST(RunRegistry, CancelReachesTheRunningMission) {
   EXPECT_EQ(WaitState(registry, "long", "running"), "cancelled");
 }
 
+// The real mission loop does not throw on cancel: it returns its partial result (status
+// kCancelled). The run still ends cancelled and `results` serves no result.
+TEST(RunRegistry, ACancelledRunThatReturnsAPartialResultEndsCancelledWithoutAResult) {
+  RunRegistry registry([](const std::string&, RunContext& c) -> std::string {
+    while (!*c.cancel) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    return "partial result of a cancelled mission";
+  });
+  auto submit = Cmd(v1::kCommandSubmit, "partial");
+  submit.bundle().push_back(1);
+  v1::OrchestratorCommandReply reply;
+  ASSERT_TRUE(registry.Handle(submit, reply).ok());
+  EXPECT_EQ(WaitState(registry, "partial", "queued"), "running");
+  v1::OrchestratorCommandReply cancel;
+  ASSERT_TRUE(registry.Handle(Cmd(v1::kCommandCancel, "partial"), cancel).ok());
+  EXPECT_EQ(WaitState(registry, "partial", "running"), "cancelled");
+  v1::OrchestratorCommandReply results;
+  const auto status = registry.Handle(Cmd(v1::kCommandResults, "partial"), results);
+  EXPECT_EQ(status.code, StatusCode::kFailed);
+  EXPECT_NE(status.message.find("partial result is discarded"), std::string::npos) << status.message;
+  EXPECT_TRUE(results.chunk().empty());
+}
+
 }  // namespace
 }  // namespace hector::orchestrator
