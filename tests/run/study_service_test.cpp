@@ -4,7 +4,8 @@
 //  - a private set with two replicas of each service equals in-process to 1e-9 relative in every
 //    number of the curves and ceilings, both trim replicas served, and the progress line shows
 //    tasks done / total;
-//  - two trim replicas, one SIGKILLed mid-study (--test-crash-after): nothing changes, the victim
+//  - two replicas of each service, one trim or one engine replica SIGKILLed mid-study
+//    (--test-crash-after): nothing changes, the victim
 //    served before it died and the client resent;
 //  - every process is stopped afterwards.
 #include <gtest/gtest.h>
@@ -92,23 +93,26 @@ TEST(StudyService, PrivateServicesWithTwoReplicasEqualInProcess) {
   EXPECT_NE(r.err.find("/4 points "), std::string::npos) << r.err;
 }
 
-TEST(StudyService, ATrimReplicaKilledMidStudyChangesNothing) {
+/// Two replicas of each service, the first of `victim_role` SIGKILLed after 20 requests.
+void KillOneReplicaMidStudy(const std::string& victim_role) {
   auto dir = MakeTempDir();
   auto in = RunInProcess(dir);
   auto ns = UniqueNamespace("study");
   const std::string domain = std::to_string(TestDomain());
   std::vector<ChildProcess> children;
-  const std::string victim = "trim-0-" + ns;
+  const std::string victim = victim_role + "-0-" + ns;
+  std::size_t victim_child = 0;
   for (const std::string role : {"trim", "engine"}) {
     for (int i = 0; i < 2; ++i) {
       SpawnOptions so;
       so.stderr_path = dir + "/" + role + std::to_string(i) + ".log";
       std::vector<std::string> argv = {BinPath("hector-" + role), "--domain-id", domain, "--namespace",
                                        ns, "--instance-name", role + "-" + std::to_string(i) + "-" + ns};
-      if (role == "trim" && i == 0) {
+      if (role == victim_role && i == 0) {
         // The study's requests carry one point each: SIGKILL after 20, well inside the study.
         argv.push_back("--test-crash-after");
         argv.push_back("20");
+        victim_child = children.size();
       }
       children.push_back(ChildProcess::Spawn(argv, so));
     }
@@ -129,16 +133,22 @@ TEST(StudyService, ATrimReplicaKilledMidStudyChangesNothing) {
   }
   EXPECT_GE(victim_requests, 1.0) << "the victim served before it died";
   EXPECT_GE(svc["provenance"]["resent_requests"].get<double>(), 1.0);
-  auto code = children[0].WaitFor(1s);
+  auto code = children[victim_child].WaitFor(1s);
   ASSERT_TRUE(code.has_value()) << "the victim is still running";
   EXPECT_EQ(*code, 128 + SIGKILL);
-  for (std::size_t i = 1; i < children.size(); ++i) {
+  for (std::size_t i = 0; i < children.size(); ++i) {
+    if (i == victim_child) continue;
     children[i].Signal(SIGTERM);
     auto c = children[i].WaitFor(5s);
     ASSERT_TRUE(c.has_value()) << "child " << i << " did not stop";
     EXPECT_EQ(*c, 0);
   }
 }
+
+TEST(StudyService, ATrimReplicaKilledMidStudyChangesNothing) { KillOneReplicaMidStudy("trim"); }
+
+// The engine replica serves both the operating points and the ratings (power available).
+TEST(StudyService, AnEngineReplicaKilledMidStudyChangesNothing) { KillOneReplicaMidStudy("engine"); }
 
 }  // namespace
 }  // namespace hector::test
