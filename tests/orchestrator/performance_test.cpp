@@ -127,6 +127,19 @@ TEST(PerformanceCurve, VbeAndVbrMatchTheirClosedForms) {
   EXPECT_NEAR(*r.hover_fuel_flow_kg_per_h, 3600 * c.k * c.Hover(0.0, false), 1e-6);
 }
 
+// The grid ends below Vbr (79 kt): the search steps on past the grid's last speed to a bracket.
+TEST(PerformanceCurve, VbrAboveTheGridIsFoundBySteppingOn) {
+  Curve c;
+  FakeTrim t(c);
+  FakeEngine e(c);
+  const auto r = EvaluatePerformanceCurve(t, e, 2, Grid(20, 10, 60));
+  ASSERT_TRUE(r.vbr);
+  const double vbr = std::pow(c.a / c.c, 0.25) / kKt;
+  EXPECT_NEAR(r.vbr->airspeed_kt, vbr, 2e-3);
+  EXPECT_FALSE(r.vbr->at_grid_edge);
+  EXPECT_EQ(r.points.size(), 5u);  // the grid itself is unchanged
+}
+
 TEST(PerformanceCurve, VbrSatisfiesTheTangentConditionWithAFuelOffset) {
   Curve c;
   c.w0 = 0.004;  // idle-like fuel per engine: Vbr moves up

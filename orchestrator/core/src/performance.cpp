@@ -119,8 +119,32 @@ PerformanceCurve EvaluatePerformanceCurve(TrimPort& trim, EnginePort& engine, in
     SpeedOptimum o;
     o.airspeed_kt = c.points[b].airspeed_kt;
     o.value = score(c.points[b]);
-    if (!left || !right) {
-      o.at_grid_edge = true;  // no bracket: the grid point is the answer, flagged
+    double lo_kt = left ? c.points[b - 1].airspeed_kt : 0.0;
+    double hi_kt = right ? c.points[b + 1].airspeed_kt : 0.0;
+    int extra = 0;
+    // Best at the grid's last speed (not at an infeasible neighbour): step on beyond the grid by
+    // the grid step while the score still improves, so the search has a bracket.
+    if (left && !right && b + 1 == c.points.size() && c.points.size() > 1) {
+      const double step = c.points[b].airspeed_kt - c.points[b - 1].airspeed_kt;
+      double at = c.points[b].airspeed_kt, best_score = o.value;
+      for (int k = 1; k <= 10 && at + step <= request.max_speed_search_limit_kt; ++k) {
+        const auto p = point(at + step);
+        ++extra;
+        if (!p.feasible) break;
+        if (score(p) <= best_score) {  // the bracket: [at - step, at + step]
+          lo_kt = at - step;
+          hi_kt = at + step;
+          break;
+        }
+        at += step;
+        best_score = score(p);
+        o.airspeed_kt = at;
+        o.value = best_score;
+      }
+    }
+    if (!(hi_kt > lo_kt && lo_kt > 0.0)) {
+      o.at_grid_edge = true;  // no bracket: the best point evaluated is the answer, flagged
+      o.evaluations = extra;
       return o;
     }
     const auto g = GoldenMaximum(
@@ -129,9 +153,8 @@ PerformanceCurve EvaluatePerformanceCurve(TrimPort& trim, EnginePort& engine, in
           if (!p.feasible) return std::nullopt;
           return score(p);
         },
-        c.points[b - 1].airspeed_kt, c.points[b + 1].airspeed_kt, request.search_tolerance_kt,
-        request.max_search_evaluations);
-    o.evaluations = g.evaluations;
+        lo_kt, hi_kt, request.search_tolerance_kt, request.max_search_evaluations);
+    o.evaluations = g.evaluations + extra;
     if (g.ok && g.value >= o.value) {
       o.airspeed_kt = g.x;
       o.value = g.value;

@@ -46,7 +46,9 @@ struct SpeedOptimum {
   double airspeed_kt = 0.0;
   double value = 0.0;  // fuel flow kg/h (Vbe) or specific range km/kg (Vbr)
   int evaluations = 0;  // of the search
-  bool at_grid_edge = false;  // the best feasible grid point is at the end of the feasible grid
+  /// No bracket: the best feasible point is at the end of the feasible grid (an infeasible
+  /// neighbour, or still improving 10 grid steps past the grid's last speed).
+  bool at_grid_edge = false;
 };
 
 /// Power available of the aircraft (all engines) at one flight state and rating: the lower of the
