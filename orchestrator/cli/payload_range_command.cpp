@@ -9,7 +9,6 @@
 // result's mission documents) the same way.
 #include <google/protobuf/text_format.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -32,7 +31,7 @@
 #include "hector/proto/study.pb.h"
 #include "hector/trim/aircraft_loader.hpp"
 #include "mission_job.hpp"
-#include "orchestrator_session.hpp"
+#include "study_session.hpp"
 #include "study_job.hpp"
 
 namespace hector::cli {
@@ -62,7 +61,6 @@ struct PayloadRangeArgs {
   bool quiet = false;
 };
 
-const std::vector<std::string> kRoles = {"trim", "engine", "orchestrator"};
 
 constexpr const char* kName = "hector payload-range";
 
@@ -372,7 +370,6 @@ int Output(const PayloadRangeArgs& args, const job::LoadedStudy& loaded,
   return study.converged ? kExitOk : kExitInvalid;
 }
 
-void Progress(bool quiet, const std::string& text) { ProgressLine(kName, quiet, text); }
 
 int Run(const PayloadRangeArgs& args, const dds::CommonFlags& flags) {
   const std::string run_id = RandomUuid();
@@ -401,42 +398,16 @@ int Run(const PayloadRangeArgs& args, const dds::CommonFlags& flags) {
                  args.study.c_str(), loaded.kind.c_str());
     return kExitInvalid;
   }
-  const auto started = std::chrono::steady_clock::now();
-  auto elapsed = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  };
   job::StudyResult result;
-  if (args.in_process) {
-    auto trim = job::MakeInProcessTrimPort(loaded.aircraft, loaded.aircraft_ref);
-    auto engine = job::MakeInProcessEnginePort(loaded.engine, loaded.engine_ref);
-    result = job::RunStudy(loaded, {trim.get(), engine.get(), nullptr}, [&](int done, int total) {
-      Progress(args.quiet,
-               job::DescribeStudyProgress(loaded, done, total, trim->counters().points, elapsed()));
-    });
-    result.provenance.strings["services"] = "in-process";
-    result.provenance.strings["run_id"] = run_id;
-    result.provenance.services.push_back(
-        {"trim", "in-process", trim->counters().requests, trim->counters().points});
-    result.provenance.services.push_back(
-        {"engine", "in-process", engine->counters().requests, engine->counters().points});
-  } else {
-    try {
-      auto session = OpenServices(args.services, args.replicas, flags, run_id, kRoles,
-                                  [&args](const std::string& t) { Progress(args.quiet, t); });
-      result = job::ParseStudyResult(
-          SubmitAndFetch(*session.participant, bundle, args.timeout_s,
-                         [&args](const std::string& t) { Progress(args.quiet, t); }));
-      result.provenance.strings["namespace"] = session.use.namespace_name;
-      const int killed = session.Close();
-      if (killed > 0) std::fprintf(stderr, "%s: %d service(s) needed SIGKILL\n", kName, killed);
-    } catch (const std::exception& e) {
-      if (!args.quiet && StderrIsTerminal()) std::fputs("\n", stderr);
-      std::fprintf(stderr, "%s: %s\n", kName, e.what());
-      return kExitInvalid;
-    }
+  try {
+    result = RunStudyWhereAsked(bundle, loaded,
+                                {kName, args.in_process, args.services, args.replicas, args.timeout_s,
+                                 args.quiet, run_id},
+                                flags);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", kName, e.what());
+    return kExitInvalid;
   }
-  result.provenance.numbers["client_wall_time_s"] = elapsed();
-  if (!args.quiet && StderrIsTerminal()) std::fputs("\n", stderr);
   if (!result.payload_range) {
     std::fprintf(stderr, "%s: the result is a %s, not a payload-range study\n", kName,
                  result.kind.c_str());

@@ -10,7 +10,6 @@
 // participant. Both paths write the JSON, CSV and plots below from the returned PerformanceStudy.
 #include <google/protobuf/text_format.h>
 
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -25,7 +24,7 @@
 #include "hector/mission/report.hpp"
 #include "hector/proto/study.pb.h"
 #include "mission_job.hpp"
-#include "orchestrator_session.hpp"
+#include "study_session.hpp"
 #include "study_job.hpp"
 
 namespace hector::cli {
@@ -50,9 +49,7 @@ struct PerformanceArgs {
   bool quiet = false;
 };
 
-const std::vector<std::string> kRoles = {"trim", "engine", "orchestrator"};
 
-void Progress(bool quiet, const std::string& text) { ProgressLine("hector performance", quiet, text); }
 
 bool ParseRange(const std::string& s, doc::SpeedGrid& grid, std::string& error) {
   double lo = 0, step = 0, hi = 0;
@@ -301,37 +298,18 @@ int Run(const PerformanceArgs& args, const dds::CommonFlags& flags) {
     std::fprintf(stderr, "hector performance: %s\n", e.what());
     return kExitInvalid;
   }
-  const auto loaded = job::LoadStudy(bundle);
-  const auto started = std::chrono::steady_clock::now();
-  auto elapsed = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  };
+  job::LoadedStudy loaded;
   job::StudyResult result;
-  if (args.in_process) {
-    auto trim = job::MakeInProcessTrimPort(loaded.aircraft, loaded.aircraft_ref);
-    auto engine = job::MakeInProcessEnginePort(loaded.engine, loaded.engine_ref);
-    result = job::RunStudy(loaded, {trim.get(), engine.get(), nullptr}, [&](int done, int total) {
-      Progress(args.quiet,
-               job::DescribeStudyProgress(loaded, done, total, trim->counters().points, elapsed()));
-    });
-    result.provenance.strings["services"] = "in-process";
-    result.provenance.strings["run_id"] = run_id;
-    result.provenance.services.push_back(
-        {"trim", "in-process", trim->counters().requests, trim->counters().points});
-    result.provenance.services.push_back(
-        {"engine", "in-process", engine->counters().requests, engine->counters().points});
-  } else {
-    auto session = OpenServices(args.services, args.replicas, flags, run_id, kRoles,
-                                [&args](const std::string& t) { Progress(args.quiet, t); });
-    result = job::ParseStudyResult(SubmitAndFetch(
-        *session.participant, bundle, args.timeout_s,
-        [&args](const std::string& t) { Progress(args.quiet, t); }));
-    result.provenance.strings["namespace"] = session.use.namespace_name;
-    const int killed = session.Close();
-    if (killed > 0) std::fprintf(stderr, "hector performance: %d service(s) needed SIGKILL\n", killed);
+  try {
+    loaded = job::LoadStudy(bundle);
+    result = RunStudyWhereAsked(bundle, loaded,
+                                {"hector performance", args.in_process, args.services, args.replicas,
+                                 args.timeout_s, args.quiet, run_id},
+                                flags);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hector performance: %s\n", e.what());
+    return kExitInvalid;
   }
-  result.provenance.numbers["client_wall_time_s"] = elapsed();
-  if (!args.quiet && StderrIsTerminal()) std::fputs("\n", stderr);
   if (!result.performance) {
     std::fprintf(stderr, "hector performance: the result is a %s, not a performance study\n",
                  result.kind.c_str());

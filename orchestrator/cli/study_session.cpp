@@ -1,0 +1,52 @@
+#include "study_session.hpp"
+
+#include <chrono>
+#include <cstdio>
+
+#include "orchestrator_session.hpp"
+
+namespace hector::cli {
+
+job::StudyResult RunStudyWhereAsked(const doc::MissionBundle& bundle, const job::LoadedStudy& loaded,
+                                    const StudyRunOptions& o, const dds::CommonFlags& flags) {
+  const auto started = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  };
+  auto progress = [&o](const std::string& text) { ProgressLine(o.tool, o.quiet, text); };
+  // The progress line is rewritten in place on a terminal: end it before anything else prints.
+  auto end_line = [&o] {
+    if (!o.quiet && StderrIsTerminal()) std::fputs("\n", stderr);
+  };
+  job::StudyResult result;
+  try {
+    if (o.in_process) {
+      auto trim = job::MakeInProcessTrimPort(loaded.aircraft, loaded.aircraft_ref);
+      auto engine = job::MakeInProcessEnginePort(loaded.engine, loaded.engine_ref);
+      result = job::RunStudy(loaded, {trim.get(), engine.get(), nullptr}, [&](int done, int total) {
+        progress(job::DescribeStudyProgress(loaded, done, total, trim->counters().points, elapsed()));
+      });
+      result.provenance.strings["services"] = "in-process";
+      result.provenance.strings["run_id"] = o.run_id;
+      result.provenance.services.push_back(
+          {"trim", "in-process", trim->counters().requests, trim->counters().points});
+      result.provenance.services.push_back(
+          {"engine", "in-process", engine->counters().requests, engine->counters().points});
+    } else {
+      auto session = OpenServices(o.services, o.replicas, flags, o.run_id,
+                                  {"trim", "engine", "orchestrator"}, progress);
+      result = job::ParseStudyResult(SubmitAndFetch(*session.participant, bundle, o.timeout_s, progress));
+      result.provenance.strings["namespace"] = session.use.namespace_name;
+      const int killed = session.Close();
+      if (killed > 0) std::fprintf(stderr, "%s: %d service(s) needed SIGKILL\n", o.tool.c_str(), killed);
+    }
+  } catch (...) {
+    end_line();
+    throw;
+  }
+  result.provenance.numbers["client_wall_time_s"] = elapsed();
+  end_line();
+  return result;
+}
+
+}  // namespace hector::cli
