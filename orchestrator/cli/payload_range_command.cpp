@@ -61,7 +61,6 @@ struct PayloadRangeArgs {
   bool quiet = false;
 };
 
-
 constexpr const char* kName = "hector payload-range";
 
 /// "0,100,250.5" -> payloads; a located message for a bad item.
@@ -369,7 +368,6 @@ int Output(const PayloadRangeArgs& args, const job::LoadedStudy& loaded,
   std::fflush(stdout);
   return study.converged ? kExitOk : kExitInvalid;
 }
-
 
 int Run(const PayloadRangeArgs& args, const dds::CommonFlags& flags) {
   const std::string run_id = RandomUuid();

@@ -49,8 +49,6 @@ struct PerformanceArgs {
   bool quiet = false;
 };
 
-
-
 bool ParseRange(const std::string& s, doc::SpeedGrid& grid, std::string& error) {
   double lo = 0, step = 0, hi = 0;
   char c1 = 0, c2 = 0;

@@ -1,7 +1,8 @@
 # hector_mission_job: bundle a mission with every document it references, load a bundle into
 # models, in-process ports, and the result codec (protobuf). Shared by `hector run` and
 # hector-orchestrator.
-add_library(hector_mission_job STATIC mission_job.cpp result_codec.cpp study_job.cpp study_codec.cpp)
+add_library(hector_mission_job STATIC bundle_documents.cpp mission_job.cpp result_codec.cpp study_job.cpp
+  study_codec.cpp)
 target_include_directories(hector_mission_job PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hector_mission_job PUBLIC hector_orchestrator_ports hector_mission_config
   hector_trim_config hector_trim_node hector_engine_config hector_engine_node

@@ -2,10 +2,9 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
+#include "bundle_documents.hpp"
 #include "emissions_wire.hpp"
 #include "engine_wire.hpp"
 #include "hector/common/build_info.hpp"
@@ -23,51 +22,11 @@
 
 namespace hector::job {
 
-namespace fs = std::filesystem;
-
-namespace {
-
-std::string Join(const config::Diagnostics& diagnostics) {
-  std::string out;
-  for (const auto& d : diagnostics) {
-    if (d.severity != config::Diagnostic::Severity::kError) continue;
-    out += (out.empty() ? "" : "\n") + d.ToString();
-  }
-  return out;
-}
-
-[[noreturn]] void Fail(const std::string& what, const config::Diagnostics& diagnostics) {
-  throw std::runtime_error(what + (diagnostics.empty() ? "" : ":\n" + Join(diagnostics)));
-}
-
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot be read");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string Relative(const std::string& referring, const std::string& path) {
-  return (fs::path(referring).parent_path() / path).lexically_normal().string();
-}
-
-v1::ModelRef Ref(const std::string& kind, const std::string& name, const std::string& sha) {
-  v1::ModelRef r;
-  r.kind(kind);
-  r.name(name);
-  r.sha256(sha);
-  return r;
-}
-
-void CheckHash(const doc::BundledDocument& d) {
-  if (Sha256Hex(d.text()) != d.sha256()) {
-    throw std::runtime_error("bundle document " + d.kind() + " '" + d.name() +
-                             "': its text does not match sha256 " + d.sha256());
-  }
-}
-
-}  // namespace
+using detail::CheckHash;
+using detail::Fail;
+using detail::ReadFile;
+using detail::Ref;
+using detail::Relative;
 
 doc::MissionBundle BuildBundle(const std::string& mission_path, const RunSettings& settings) {
   doc::MissionBundle bundle;
@@ -91,20 +50,7 @@ doc::MissionBundle BuildBundle(const std::string& mission_path, const RunSetting
         aircraft_path + ": field powerplant violates: a mission run needs powerplant.engine, "
                         "powerplant.combustor and at least one powerplant.combustor_calibrations");
   }
-  auto* a = bundle.mutable_aircraft();
-  a->set_kind("aircraft");
-  a->set_name(aircraft_path);
-  a->set_text(ReadFile(aircraft_path));
-  a->set_sha256(Sha256Hex(a->text()));
-
-  const std::string engine_path = Relative(aircraft_path, pp.engine());
-  auto engine = engine::ResolveEngineDocument(engine_path);
-  if (!engine.ok()) Fail("engine " + engine_path + " does not load", engine.diagnostics);
-  auto* e = bundle.mutable_engine();
-  e->set_kind("engine");
-  e->set_name(engine_path);
-  e->set_text(engine.text);
-  e->set_sha256(Sha256Hex(engine.text));
+  detail::BundleAircraftAndEngine(aircraft_path, *aircraft, bundle);
 
   const std::string combustor_path = Relative(aircraft_path, pp.combustor());
   for (const auto& c : pp.combustor_calibrations()) {
@@ -139,21 +85,12 @@ LoadedJob LoadJob(const doc::MissionBundle& bundle) {
   job.mission = *mission.mission;
   job.profile = mission::SegmentMission(job.mission);
 
-  CheckHash(bundle.aircraft());
-  auto aircraft = trim::ParseAircraftModel(bundle.aircraft().name(), bundle.aircraft().text());
-  if (!aircraft.aircraft) Fail("aircraft " + bundle.aircraft().name() + " does not load", aircraft.diagnostics);
-  job.aircraft = std::make_shared<const trim::AircraftModel>(*aircraft.aircraft);
-  job.aircraft_ref = Ref("aircraft", bundle.aircraft().name(), bundle.aircraft().sha256());
-  job.documents.push_back({"aircraft", bundle.aircraft().name(), bundle.aircraft().text()});
-  auto aircraft_doc = config::ParseDocument(bundle.aircraft().name(), bundle.aircraft().text());
-  const auto* adoc = dynamic_cast<const doc::Aircraft*>(aircraft_doc.message.get());
-
-  CheckHash(bundle.engine());
-  auto engine = engine::ParseEngineModel(bundle.engine().name(), bundle.engine().text());
-  if (!engine.engine) Fail("engine " + bundle.engine().name() + " does not load", engine.diagnostics);
-  job.engine = std::make_shared<const engine::EngineModel>(*engine.engine);
-  job.engine_ref = Ref("engine", bundle.engine().name(), bundle.engine().sha256());
-  job.documents.push_back({"engine", bundle.engine().name(), bundle.engine().text()});
+  const auto models = detail::LoadAircraftAndEngine(bundle);
+  job.aircraft = models.aircraft;
+  job.aircraft_ref = models.aircraft_ref;
+  job.engine = models.engine;
+  job.engine_ref = models.engine_ref;
+  job.documents = models.documents;
 
   std::vector<std::string> calibrations;
   for (const auto& c : bundle.combustors()) {
@@ -191,24 +128,17 @@ LoadedJob LoadJob(const doc::MissionBundle& bundle) {
       }
     }
   }
-  auto& lim = o.aircraft;
-  lim.operating_mass_kg = job.aircraft->operating_mass_kg;
+  double operating_mass_kg = job.aircraft->operating_mass_kg;
   if (!job.mission.mass_model.empty()) {
     // The mission's mass model (mission.proto `mass_model`; the validator has checked the name).
-    const auto ow = adoc != nullptr ? config::MassModelOperatingMass_kg(*adoc, job.mission.mass_model)
-                                    : std::nullopt;
+    const auto ow = config::MassModelOperatingMass_kg(*models.aircraft_document, job.mission.mass_model);
     if (!ow) {
       throw std::runtime_error(bundle.mission_name() + ": field mass_model violates: a mass model "
                                "of the aircraft's mass block (\"" + job.mission.mass_model + "\")");
     }
-    lim.operating_mass_kg = *ow;
+    operating_mass_kg = *ow;
   }
-  lim.max_takeoff_mass_kg = job.aircraft->max_takeoff_mass_kg;
-  lim.usable_fuel_kg = adoc != nullptr ? adoc->usable_fuel_capacity_kg() : 0.0;
-  lim.engine_count = job.aircraft->power.engine_count;
-  lim.power_available_per_engine_W = job.aircraft->power.power_available_per_engine_W;
-  lim.design_power_per_engine_W = job.engine->references.shaft_power_W;
-  lim.foca_max_power_per_engine_W = job.engine->references.shaft_power_W;
+  o.aircraft = detail::AircraftLimitsOf(models, operating_mass_kg);
   return job;
 }
 

@@ -4,12 +4,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 
+#include "bundle_documents.hpp"
 #include "hector/common/build_info.hpp"
 #include "hector/common/sha256.hpp"
 #include "hector/config/document.hpp"
@@ -22,45 +21,11 @@
 
 namespace hector::job {
 
-namespace fs = std::filesystem;
+using detail::CheckHash;
+using detail::Fail;
+using detail::ReadFile;
 
 namespace {
-
-std::string Join(const config::Diagnostics& diagnostics) {
-  std::string out;
-  for (const auto& d : diagnostics) {
-    if (d.severity != config::Diagnostic::Severity::kError) continue;
-    out += (out.empty() ? "" : "\n") + d.ToString();
-  }
-  return out;
-}
-
-[[noreturn]] void Fail(const std::string& what, const config::Diagnostics& diagnostics) {
-  throw std::runtime_error(what + (diagnostics.empty() ? "" : ":\n" + Join(diagnostics)));
-}
-
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot be read");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-v1::ModelRef Ref(const std::string& kind, const std::string& name, const std::string& sha) {
-  v1::ModelRef r;
-  r.kind(kind);
-  r.name(name);
-  r.sha256(sha);
-  return r;
-}
-
-void CheckHash(const doc::BundledDocument& d) {
-  if (Sha256Hex(d.text()) != d.sha256()) {
-    throw std::runtime_error("bundle document " + d.kind() + " '" + d.name() +
-                             "': its text does not match sha256 " + d.sha256());
-  }
-}
 
 // ------------------------------------------------------------------------ performance study
 std::string PerformanceAircraft(const std::string& name, const std::string& text) {
@@ -69,7 +34,7 @@ std::string PerformanceAircraft(const std::string& name, const std::string& text
   return loaded.study->aircraft_path;
 }
 
-void LoadPerformance(const std::string& name, const std::string& text, const doc::Aircraft& /*adoc*/,
+void LoadPerformance(const std::string& name, const std::string& text, const detail::BundledModels& /*models*/,
                      LoadedStudy& study) {
   auto loaded = mission::ParsePerformanceStudy(name, text);
   if (!loaded.study) Fail("study " + name + " does not load", loaded.diagnostics);
@@ -106,12 +71,13 @@ std::string PayloadRangeAircraft(const std::string& name, const std::string& tex
   return loaded.study->aircraft_path;
 }
 
-void LoadPayloadRange(const std::string& name, const std::string& text, const doc::Aircraft& adoc,
+void LoadPayloadRange(const std::string& name, const std::string& text, const detail::BundledModels& models,
                       LoadedStudy& study) {
   auto loaded = mission::ParsePayloadRangeStudy(name, text);
   if (!loaded.study) Fail("study " + name + " does not load", loaded.diagnostics);
   const auto& d = *loaded.study;
   study.name = d.name;
+  const auto& adoc = *models.aircraft_document;
   const auto ow = config::MassModelOperatingMass_kg(adoc, d.mass_model);
   if (!ow) {
     throw std::runtime_error(name + ": field mass_model value \"" + d.mass_model +
@@ -121,14 +87,7 @@ void LoadPayloadRange(const std::string& name, const std::string& text, const do
   auto& rq = study.payload_range;
   rq.mass_model = d.mass_model;
   rq.aircraft_path = d.aircraft_path;
-  auto& lim = rq.aircraft;  // as LoadJob fills them for a mission (mission_job.cpp)
-  lim.operating_mass_kg = *ow;
-  lim.max_takeoff_mass_kg = study.aircraft->max_takeoff_mass_kg;
-  lim.usable_fuel_kg = adoc.usable_fuel_capacity_kg();
-  lim.engine_count = study.aircraft->power.engine_count;
-  lim.power_available_per_engine_W = study.aircraft->power.power_available_per_engine_W;
-  lim.design_power_per_engine_W = study.engine->references.shaft_power_W;
-  lim.foca_max_power_per_engine_W = study.engine->references.shaft_power_W;
+  rq.aircraft = detail::AircraftLimitsOf(models, *ow);  // as a mission job gets them
   rq.payloads_kg = d.payloads_kg;
   rq.payload_step_kg = d.payload_step_kg;
   rq.cruise_altitude_agl_m = d.cruise_altitude_m;
@@ -191,7 +150,7 @@ struct StudyKind {
   const char* document_type;
   bool needs_emissions;
   std::string (*aircraft_of)(const std::string& name, const std::string& text);
-  void (*load)(const std::string& name, const std::string& text, const doc::Aircraft& aircraft,
+  void (*load)(const std::string& name, const std::string& text, const detail::BundledModels& models,
                LoadedStudy& study);
   void (*run)(const LoadedStudy& study, const mission::MissionPorts& ports,
               const StudyProgressFn& progress, StudyResult& result);
@@ -289,20 +248,7 @@ doc::MissionBundle BuildStudyBundle(const std::string& study_name, const std::st
     throw std::runtime_error(aircraft_path + ": field powerplant.engine violates: a study needs the "
                                              "aircraft's engine document");
   }
-  auto* a = bundle.mutable_aircraft();
-  a->set_kind("aircraft");
-  a->set_name(aircraft_path);
-  a->set_text(ReadFile(aircraft_path));
-  a->set_sha256(Sha256Hex(a->text()));
-  const std::string engine_path =
-      (fs::path(aircraft_path).parent_path() / aircraft->powerplant().engine()).lexically_normal().string();
-  auto engine = engine::ResolveEngineDocument(engine_path);
-  if (!engine.ok()) Fail("engine " + engine_path + " does not load", engine.diagnostics);
-  auto* e = bundle.mutable_engine();
-  e->set_kind("engine");
-  e->set_name(engine_path);
-  e->set_text(engine.text);
-  e->set_sha256(Sha256Hex(engine.text));
+  detail::BundleAircraftAndEngine(aircraft_path, *aircraft, bundle);
   if (kind.needs_emissions) {
     throw std::logic_error("study kind " + std::string(kind.kind) +
                            ": bundling the combustors is not built (no study kind needs them yet)");
@@ -324,8 +270,6 @@ LoadedStudy LoadStudy(const doc::MissionBundle& bundle) {
   study.kind = kind.kind;
   study.needs_emissions = kind.needs_emissions;
   CheckHash(bundle.study());
-  CheckHash(bundle.aircraft());
-  CheckHash(bundle.engine());
   // The study's aircraft reference resolves to the bundled text, never to a local file.
   config::ScopedDocumentOverlay overlay(
       std::map<std::string, std::string>{{bundle.aircraft().name(), bundle.aircraft().text()}});
@@ -334,22 +278,13 @@ LoadedStudy LoadStudy(const doc::MissionBundle& bundle) {
     throw std::runtime_error("study " + bundle.study().name() + " names the aircraft " + aircraft_path +
                              " but the bundle carries " + bundle.aircraft().name());
   }
-  auto aircraft = trim::ParseAircraftModel(bundle.aircraft().name(), bundle.aircraft().text());
-  if (!aircraft.aircraft) Fail("aircraft " + bundle.aircraft().name() + " does not load", aircraft.diagnostics);
-  study.aircraft = std::make_shared<const trim::AircraftModel>(*aircraft.aircraft);
-  study.aircraft_ref = Ref("aircraft", bundle.aircraft().name(), bundle.aircraft().sha256());
-  study.documents.push_back({"aircraft", bundle.aircraft().name(), bundle.aircraft().text()});
-  auto aircraft_doc = config::ParseDocument(bundle.aircraft().name(), bundle.aircraft().text());
-  const auto* adoc = dynamic_cast<const doc::Aircraft*>(aircraft_doc.message.get());
-  if (adoc == nullptr) Fail("aircraft " + bundle.aircraft().name() + " does not load", aircraft_doc.diagnostics);
-
-  auto engine = engine::ParseEngineModel(bundle.engine().name(), bundle.engine().text());
-  if (!engine.engine) Fail("engine " + bundle.engine().name() + " does not load", engine.diagnostics);
-  study.engine = std::make_shared<const engine::EngineModel>(*engine.engine);
-  study.engine_ref = Ref("engine", bundle.engine().name(), bundle.engine().sha256());
-  study.documents.push_back({"engine", bundle.engine().name(), bundle.engine().text()});
-
-  kind.load(bundle.study().name(), bundle.study().text(), *adoc, study);
+  const auto models = detail::LoadAircraftAndEngine(bundle);
+  study.aircraft = models.aircraft;
+  study.aircraft_ref = models.aircraft_ref;
+  study.engine = models.engine;
+  study.engine_ref = models.engine_ref;
+  study.documents = models.documents;
+  kind.load(bundle.study().name(), bundle.study().text(), models, study);
   return study;
 }
 
