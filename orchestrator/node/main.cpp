@@ -8,7 +8,10 @@
 // tasks in flight together over the same DDS ports, progress on the same topic.
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include "hector/common/logging.hpp"
 #include "hector/dds/model_store.hpp"
@@ -51,22 +54,13 @@ class Executor {
     if (job::IsStudyBundle(bundle)) return RunStudy(bundle, context, started);
     auto job = job::LoadJob(bundle);
     for (const auto& d : job.documents) holder_.Add(d.kind, d.name, d.text);
-    ports::DdsPortOptions po;
-    po.run_id = context.run_id;
-    po.timeout = std::chrono::milliseconds(static_cast<long>(settings_.request_timeout_s * 1000));
+    const auto po = PortOptions(context);
     ports::DdsTrimPort trim(participant_, job.aircraft_ref, job.aircraft->power.engine_count, po);
     ports::DdsEnginePort engine(participant_, job.engine_ref, po);
     ports::DdsEmissionsPort emissions(participant_, job.combustor_refs, po);
-    const auto wait = std::chrono::milliseconds(static_cast<long>(settings_.replica_wait_s * 1000));
-    std::string missing;
-    if (!trim.client().WaitForReplicas(1, wait)) missing += " trim";
-    if (!engine.client().WaitForReplicas(1, wait)) missing += " engine";
-    if (!emissions.client().WaitForReplicas(1, wait)) missing += " emissions";
-    if (!missing.empty()) {
-      throw std::runtime_error("no ready replica of:" + missing + " in namespace '" +
-                               participant_.options().namespace_name + "' within " +
-                               std::to_string(static_cast<int>(settings_.replica_wait_s)) + " s");
-    }
+    RequireReplicas({{"trim", [&](Ms w) { return trim.client().WaitForReplicas(1, w); }},
+                     {"engine", [&](Ms w) { return engine.client().WaitForReplicas(1, w); }},
+                     {"emissions", [&](Ms w) { return emissions.client().WaitForReplicas(1, w); }}});
     auto options = job.options;
     options.cancel = context.cancel;
     v1::MissionProgress p;
@@ -121,31 +115,46 @@ class Executor {
   }
 
  private:
-  /// A study bundle: the study's tasks against DDS ports (concurrency tasks in flight, each a
-  /// chain of requests), progress as tasks done / total on the progress topic and the status.
-  std::string RunStudy(const doc::MissionBundle& bundle, orchestrator::RunContext& context,
-                       std::chrono::steady_clock::time_point started) {
-    auto study = job::LoadStudy(bundle);
-    for (const auto& d : study.documents) holder_.Add(d.kind, d.name, d.text);
+  using Ms = std::chrono::milliseconds;
+
+  ports::DdsPortOptions PortOptions(const orchestrator::RunContext& context) const {
     ports::DdsPortOptions po;
     po.run_id = context.run_id;
-    po.timeout = std::chrono::milliseconds(static_cast<long>(settings_.request_timeout_s * 1000));
-    ports::DdsTrimPort trim(participant_, study.aircraft_ref, study.aircraft->power.engine_count, po);
-    ports::DdsEnginePort engine(participant_, study.engine_ref, po);
-    const auto wait = std::chrono::milliseconds(static_cast<long>(settings_.replica_wait_s * 1000));
+    po.timeout = Ms(static_cast<long>(settings_.request_timeout_s * 1000));
+    return po;
+  }
+
+  /// Waits up to --replica-wait for a ready replica behind each client; throws naming every
+  /// one without.
+  void RequireReplicas(const std::vector<std::pair<std::string, std::function<bool(Ms)>>>& clients) const {
+    const Ms wait(static_cast<long>(settings_.replica_wait_s * 1000));
     std::string missing;
-    if (!trim.client().WaitForReplicas(1, wait)) missing += " trim";
-    if (!engine.client().WaitForReplicas(1, wait)) missing += " engine";
-    // Power available travels on its own topic pair (hector/v1/engine/rating/*), its own client.
-    if (!engine.rating_client().WaitForReplicas(1, wait)) missing += " engine(rating)";
-    if (study.needs_emissions) {
-      throw std::logic_error("study kind " + study.kind + ": the emissions port is not wired yet");
+    for (const auto& [name, ready] : clients) {
+      if (!ready(wait)) missing += " " + name;
     }
     if (!missing.empty()) {
       throw std::runtime_error("no ready replica of:" + missing + " in namespace '" +
                                participant_.options().namespace_name + "' within " +
                                std::to_string(static_cast<int>(settings_.replica_wait_s)) + " s");
     }
+  }
+
+  /// A study bundle: the study's tasks against DDS ports (concurrency tasks in flight, each a
+  /// chain of requests), progress as tasks done / total on the progress topic and the status.
+  std::string RunStudy(const doc::MissionBundle& bundle, orchestrator::RunContext& context,
+                       std::chrono::steady_clock::time_point started) {
+    auto study = job::LoadStudy(bundle);
+    for (const auto& d : study.documents) holder_.Add(d.kind, d.name, d.text);
+    if (study.needs_emissions) {
+      throw std::logic_error("study kind " + study.kind + ": the emissions port is not wired yet");
+    }
+    const auto po = PortOptions(context);
+    ports::DdsTrimPort trim(participant_, study.aircraft_ref, study.aircraft->power.engine_count, po);
+    ports::DdsEnginePort engine(participant_, study.engine_ref, po);
+    // Power available travels on its own topic pair (hector/v1/engine/rating/*), its own client.
+    RequireReplicas({{"trim", [&](Ms w) { return trim.client().WaitForReplicas(1, w); }},
+                     {"engine", [&](Ms w) { return engine.client().WaitForReplicas(1, w); }},
+                     {"engine(rating)", [&](Ms w) { return engine.rating_client().WaitForReplicas(1, w); }}});
     v1::MissionProgress p;
     p.orchestrator_instance(instance_);
     p.run_id(context.run_id);
@@ -172,7 +181,8 @@ class Executor {
     for (auto& r : trim.records()) prov.services.push_back(r);
     for (auto& r : engine.records()) prov.services.push_back(r);
     prov.numbers["resent_requests"] =
-        static_cast<double>(trim.client().counters().resent + engine.client().counters().resent);
+        static_cast<double>(trim.client().counters().resent + engine.client().counters().resent +
+                            engine.rating_client().counters().resent);
     prov.numbers["orchestrator_wall_time_s"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     p.state("done");
