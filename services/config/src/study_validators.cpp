@@ -11,15 +11,8 @@
 
 namespace hector::config {
 
-namespace {
-
-/// The study's aircraft, resolved relative to the study file; an error at `aircraft` when it is
-/// missing, does not load, or has no engine document.
-std::optional<doc::Aircraft> LoadStudyAircraft(const std::string& aircraft, Checker& c) {
-  if (!c.Check(!aircraft.empty(), "aircraft", "\"\"",
-               "a study names its aircraft document (path relative to this file)")) {
-    return std::nullopt;
-  }
+std::optional<doc::Aircraft> LoadReferencedAircraft(const std::string& aircraft,
+                                                    const std::string& referrer, Checker& c) {
   const auto path = (std::filesystem::path(c.file()).parent_path() / aircraft).lexically_normal();
   auto doc = LoadDocument(path.string());
   std::string problem;
@@ -34,11 +27,24 @@ std::optional<doc::Aircraft> LoadStudyAircraft(const std::string& aircraft, Chec
     problem = path.string() + " is a " + doc.type_name;
   }
   c.Check(problem.empty(), "aircraft", "\"" + aircraft + "\"",
-          "an aircraft document (hector.doc.Aircraft, path relative to the study file) that "
-          "loads without errors: " + problem);
+          "an aircraft document (hector.doc.Aircraft, path relative to the " + referrer +
+              " file) that loads without errors: " + problem);
   if (!problem.empty()) return std::nullopt;
-  const auto& a = dynamic_cast<const doc::Aircraft&>(*doc.message);
-  c.Check(!a.powerplant().engine().empty(), "aircraft", "\"" + aircraft + "\"",
+  return dynamic_cast<const doc::Aircraft&>(*doc.message);
+}
+
+namespace {
+
+/// The study's aircraft: LoadReferencedAircraft, plus an error at `aircraft` when it is missing
+/// or has no engine document.
+std::optional<doc::Aircraft> LoadStudyAircraft(const std::string& aircraft, Checker& c) {
+  if (!c.Check(!aircraft.empty(), "aircraft", "\"\"",
+               "a study names its aircraft document (path relative to this file)")) {
+    return std::nullopt;
+  }
+  auto a = LoadReferencedAircraft(aircraft, "study", c);
+  if (!a) return std::nullopt;
+  c.Check(!a->powerplant().engine().empty(), "aircraft", "\"" + aircraft + "\"",
           "the aircraft names its engine document (powerplant.engine): a study evaluates the "
           "engine");
   return a;

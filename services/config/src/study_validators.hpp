@@ -3,9 +3,19 @@
 // DocumentTypes() beside the mission and aircraft validators.
 #include <google/protobuf/message.h>
 
+#include <optional>
+#include <string>
+
 #include "hector/config/checker.hpp"
+#include "hector/proto/aircraft.pb.h"
 
 namespace hector::config {
+
+/// The aircraft document a mission or a study names (`aircraft`, relative to the file `c`
+/// checks; `referrer` "mission" or "study" for the rule): an error at `aircraft` when it does not
+/// load or is not a hector.doc.Aircraft, and nullopt.
+std::optional<doc::Aircraft> LoadReferencedAircraft(const std::string& aircraft,
+                                                    const std::string& referrer, Checker& c);
 
 void ValidatePerformanceStudy(const google::protobuf::Message& message, Checker& c);
 void ValidatePayloadRangeStudy(const google::protobuf::Message& message, Checker& c);

@@ -323,24 +323,7 @@ void ValidateAircraft(const google::protobuf::Message& message, Checker& c) {
 /// does not load.
 std::optional<doc::Aircraft> LoadAircraft(const doc::Mission& m, Checker& c) {
   if (m.aircraft().empty()) return std::nullopt;
-  const auto path = (std::filesystem::path(c.file()).parent_path() / m.aircraft()).lexically_normal();
-  auto doc = LoadDocument(path.string());
-  std::string problem;
-  if (!doc.ok()) {
-    for (const auto& d : doc.diagnostics) {
-      if (d.severity == Diagnostic::Severity::kError) {
-        problem = d.ToString();
-        break;
-      }
-    }
-  } else if (doc.type_name != doc::Aircraft::descriptor()->full_name()) {
-    problem = path.string() + " is a " + doc.type_name;
-  }
-  c.Check(problem.empty(), "aircraft", "\"" + m.aircraft() + "\"",
-          "an aircraft document (hector.doc.Aircraft, path relative to the mission file) that "
-          "loads without errors: " + problem);
-  if (!problem.empty()) return std::nullopt;
-  return dynamic_cast<const doc::Aircraft&>(*doc.message);
+  return LoadReferencedAircraft(m.aircraft(), "mission", c);
 }
 
 /// Checks that need the flight sequence and the aircraft: explicit zero rates with an altitude
