@@ -11,6 +11,7 @@
 #include <functional>
 #include <future>
 
+#include "hector/common/isa.hpp"
 #include "hector/common/units.hpp"
 #include "hector/mission/performance.hpp"
 
@@ -44,7 +45,7 @@ class FakeTrim final : public TrimPort {
       t.ok = t.converged = true;
       t.total_power_W = x.airspeed_m_per_s == 0.0
                             ? c_.Hover(x.altitude_m, x.height_agl_m >= 0.0)
-                            : c_.P(x.airspeed_m_per_s) + x.gross_mass_kg * 9.80665 * x.climb_rate_m_per_s;
+                            : c_.P(x.airspeed_m_per_s) + x.gross_mass_kg * isa::kGravity_m_per_s2 * x.climb_rate_m_per_s;
       t.engine_power_W = {t.total_power_W / 2, t.total_power_W / 2};
       t.power_available_W = c_.available_W;
       t.power_margin_W = c_.available_W - t.total_power_W;
@@ -198,7 +199,7 @@ TEST(PerformanceCurve, MaxLevelSpeedAndClimbAtMaxContinuousPower) {
     EXPECT_NEAR(*curve.max_speed_kt, v_max, r.search_tolerance_kt) << transmission_W;
     EXPECT_EQ(curve.max_speed_limited_by, transmission_W < 1e12 ? "transmission" : "engine:tot");
     ASSERT_TRUE(curve.vbe && curve.max_rate_of_climb_m_per_s) << curve.rate_of_climb_reason;
-    const double roc = (available - c.P(curve.vbe->airspeed_kt * kKt)) / (r.gross_mass_kg * 9.80665);
+    const double roc = (available - c.P(curve.vbe->airspeed_kt * kKt)) / (r.gross_mass_kg * isa::kGravity_m_per_s2);
     EXPECT_NEAR(*curve.max_rate_of_climb_m_per_s, roc, 1e-3) << transmission_W;
   }
 }

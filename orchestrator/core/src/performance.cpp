@@ -10,13 +10,12 @@
 #include <mutex>
 #include <thread>
 
+#include "hector/common/isa.hpp"
 #include "hector/common/units.hpp"
 
 namespace hector::mission {
 
 namespace {
-
-constexpr double kGravity_m_per_s2 = 9.80665;
 
 FlightPointQuery Query(const PerformanceCurveRequest& r, double airspeed_kt) {
   FlightPointQuery q;
@@ -371,7 +370,7 @@ void FindMaxRateOfClimb(TrimPort& trim, EnginePort& engine, int engine_count, Pe
     return a.trim.total_power_W - pa.total_W;
   };
   double x0 = 0.0, g0 = -excess;
-  double x1 = std::min(excess / (r.gross_mass_kg * kGravity_m_per_s2), 0.9 * v_m_per_s);
+  double x1 = std::min(excess / (r.gross_mass_kg * isa::kGravity_m_per_s2), 0.9 * v_m_per_s);
   auto g1o = g(x1);
   if (!g1o) {
     c.rate_of_climb_reason = "the climb at the energy estimate does not trim";
