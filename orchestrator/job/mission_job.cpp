@@ -18,9 +18,19 @@
 #include "hector/proto/mission.pb.h"
 #include "hector/dds/convert.hpp"
 #include "hector/trim/aircraft_loader.hpp"
+#include "hector/trim/trim.hpp"
 #include "trim_wire.hpp"
 
 namespace hector::job {
+
+// The orchestrator core names the trim model's wire flag bits without including the trim core
+// (ports.hpp trim_flags); here, where both are visible, they must agree.
+static_assert(mission::trim_flags::kAboveMaxTakeoffMass == trim::kFlagAboveMaxTakeoffMass);
+static_assert(mission::trim_flags::kAboveVne == trim::kFlagAboveVne);
+static_assert(mission::trim_flags::kPowerAboveAvailable == trim::kFlagPowerAboveAvailable);
+static_assert(mission::trim_flags::kNoConvergence == trim::kFlagNoConvergence);
+static_assert(mission::trim_flags::kInvalidInput == trim::kFlagInvalidInput);
+static_assert(mission::trim_flags::kAdvancingTipSupersonic == trim::kFlagAdvancingTipSupersonic);
 
 using detail::CheckHash;
 using detail::Fail;
