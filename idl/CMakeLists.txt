@@ -1,11 +1,12 @@
-# DDS topic types (module hector::v1), generated at build time, and the interface hash.
+# DDS topic types (modules hector::v1 and hector::v2), generated at build time, and the interface hash.
 set(HECTOR_IDL_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/hector/hector_common.idl
   ${CMAKE_CURRENT_SOURCE_DIR}/hector/node_status.idl
   ${CMAKE_CURRENT_SOURCE_DIR}/hector/trim_msgs.idl
   ${CMAKE_CURRENT_SOURCE_DIR}/hector/engine_msgs.idl
   ${CMAKE_CURRENT_SOURCE_DIR}/hector/emissions_msgs.idl
-  ${CMAKE_CURRENT_SOURCE_DIR}/hector/orchestrator_msgs.idl)
+  ${CMAKE_CURRENT_SOURCE_DIR}/hector/orchestrator_msgs.idl
+  ${CMAKE_CURRENT_SOURCE_DIR}/hector/job_msgs.idl)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${HECTOR_IDL_FILES})
 
 hector_interface_hash(HECTOR_INTERFACE_HASH ${HECTOR_IDL_FILES})

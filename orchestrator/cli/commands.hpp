@@ -1,6 +1,7 @@
 #pragma once
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <stdexcept>
 
 #include "hector/dds/common_flags.hpp"
 
@@ -11,6 +12,14 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitInvalid = 1;     // a document failed validation / a command failed
 inline constexpr int kExitUsage = 2;       // bad flags or configuration
 inline constexpr int kExitTimeout = 3;     // nothing answered within --timeout
+inline constexpr int kExitCancelled = 4;   // the job ended cancelled (watch, results)
+inline constexpr int kExitInterrupted = 130;  // Ctrl-C / SIGTERM (watch detached; run cancelled its job)
+
+/// Ctrl-C / SIGTERM while a command waits on a job (exit code kExitInterrupted).
+class Interrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 /// Each command registers its subcommand and sets `run` when selected.
 void AddValidateCommand(CLI::App& app, std::function<int()>& run);
@@ -26,5 +35,7 @@ void AddRunCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<i
 void AddPerformanceCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
 void AddPayloadRangeCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
 void AddTopicCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
+/// submit, status (alias jobs), watch, cancel, results (issue 15).
+void AddJobCommands(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
 
 }  // namespace hector::cli

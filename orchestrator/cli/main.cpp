@@ -27,6 +27,7 @@ int Main(int argc, char** argv) {
   cli::AddRunCommand(app, flags, run);
   cli::AddPerformanceCommand(app, flags, run);
   cli::AddPayloadRangeCommand(app, flags, run);
+  cli::AddJobCommands(app, flags, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -39,6 +40,9 @@ int Main(int argc, char** argv) {
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "hector: %s\n", e.what());
     return cli::kExitUsage;
+  } catch (const cli::Interrupted& e) {
+    std::fprintf(stderr, "\nhector: %s\n", e.what());
+    return cli::kExitInterrupted;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hector: %s\n", e.what());
     return cli::kExitInvalid;

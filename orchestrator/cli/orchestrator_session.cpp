@@ -1,6 +1,9 @@
 #include "orchestrator_session.hpp"
 
+#include <signal.h>
 #include <unistd.h>
+
+#include <atomic>
 
 #include <chrono>
 #include <cstdio>
@@ -11,16 +14,12 @@
 #include "hector/common/identity.hpp"
 #include "hector/common/sha256.hpp"
 #include "hector/dds/node_lister.hpp"
-#include "hector/dds/request_client.hpp"
-#include "orchestrator_msgsPubSubTypes.h"
+#include "commands.hpp"
+#include "hector/client/job_client.hpp"
 
 namespace hector::cli {
 
 namespace {
-
-using CommandClient =
-    dds::RequestClient<v1::OrchestratorCommand, v1::OrchestratorCommandPubSubType,
-                       v1::OrchestratorCommandReply, v1::OrchestratorCommandReplyPubSubType>;
 
 /// Roles with at least one ready, compatible node in the participant's namespace.
 std::set<std::string> ReadyRoles(dds::Participant& participant, std::chrono::milliseconds wait) {
@@ -31,13 +30,6 @@ std::set<std::string> ReadyRoles(dds::Participant& participant, std::chrono::mil
     if (n.state == "ready" && n.compatible && !n.stale) roles.insert(n.role);
   }
   return roles;
-}
-
-v1::OrchestratorCommand Command(v1::CommandVerb verb, const std::string& run) {
-  v1::OrchestratorCommand c;
-  c.verb(verb);
-  c.run(run);
-  return c;
 }
 
 }  // namespace
@@ -105,7 +97,13 @@ ServiceSession OpenServices(const std::string& mode, int replicas, const dds::Co
     s.launcher = std::make_unique<ServiceLauncher>(s.use, dir);
     for (const auto& role : roles) {
       const int n = role == "orchestrator" ? 1 : std::max(1, replicas);
-      for (int i = 0; i < n; ++i) s.launcher->Start({role, {}});
+      for (int i = 0; i < n; ++i) {
+        // A private orchestrator keeps its job store with the run's logs, not in the user's
+        // state directory.
+        std::vector<std::string> extra;
+        if (role == "orchestrator") extra = {"--state-dir", std::string(dir) + "/orchestrator-state-" + std::to_string(i)};
+        s.launcher->Start({role, extra});
+      }
     }
     make_participant();
     if (progress) progress("starting private services in namespace " + s.use.namespace_name);
@@ -117,70 +115,52 @@ ServiceSession OpenServices(const std::string& mode, int replicas, const dds::Co
 
 std::string SubmitAndFetch(dds::Participant& participant, const doc::MissionBundle& bundle,
                            double timeout_s, const ProgressFn& progress) {
-  dds::ClientOptions o;
-  o.role = "orchestrator";
-  o.request_topic = dds::topics::kOrchestratorCommand;
-  o.reply_topic = dds::topics::kOrchestratorCommandReply;
-  o.run_id = bundle.options().run_id();
-  o.timeout = std::chrono::seconds(20);
-  o.max_attempts = 4;
-  o.window = 8;
-  CommandClient client(participant, o);
-  if (!client.WaitForReplicas(1, std::chrono::seconds(10))) {
-    throw std::runtime_error("no hector-orchestrator answered in namespace '" +
-                             participant.options().namespace_name + "' within 10 s");
-  }
-  auto submit = Command(v1::kCommandSubmit, bundle.options().run_id());
+  client::JobClient jobs(participant);
   std::string bytes;
   bundle.SerializeToString(&bytes);
-  submit.bundle().assign(bytes.begin(), bytes.end());
-  auto submitted = client.Submit(std::move(submit)).get();
-  if (!submitted.reply || !submitted.status.ok()) {
-    throw std::runtime_error("submit failed: " + submitted.status.message);
+  // The bundle's run id is the submission id: a resent submit never starts a second job.
+  const auto submitted = jobs.Submit(bytes, 0, bundle.options().run_id());
+  if (progress) progress("job " + submitted.job + " " + submitted.state);
+  InterruptWatch interrupt;
+  auto final_status = jobs.Watch(
+      submitted.job,
+      [&](const client::JobEvent& e) {
+        if (!progress || e.point) return;
+        const auto& m = e.status.message;
+        progress(m.empty() ? e.status.state : m.rfind(e.status.state, 0) == 0 ? m : e.status.state + " " + m);
+      },
+      [&] { return interrupt.requested(); },
+      std::chrono::milliseconds(static_cast<long long>(timeout_s * 1000)));
+  if (!final_status.terminal()) {
+    // Ctrl-C (or SIGTERM): the job this command submitted is cancelled, not left running.
+    jobs.Cancel(submitted.job);
+    throw Interrupted("interrupted: job " + submitted.job + " cancelled");
   }
-  const std::string run = submitted.reply->run();
-  const auto deadline = std::chrono::steady_clock::now() +
-                        std::chrono::milliseconds(static_cast<long>(timeout_s * 1000));
-  std::string state = submitted.reply->state();
-  while (state == "queued" || state == "running") {
-    if (std::chrono::steady_clock::now() > deadline) {
-      client.Submit(Command(v1::kCommandCancel, run)).get();
-      throw std::runtime_error("run " + run + " did not finish within --timeout " +
-                               std::to_string(static_cast<int>(timeout_s)) + " s (cancelled)");
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    auto status = client.Submit(Command(v1::kCommandStatus, run)).get();
-    if (!status.reply) throw std::runtime_error("status failed: " + status.status.message);
-    state = status.reply->state();
-    const std::string& message = status.status.message;
-    if (progress) {
-      progress(message.empty()                ? state
-               : message.rfind(state, 0) == 0 ? message
-                                              : state + " " + message);
-    }
+  if (!final_status.has_result) {
+    throw std::runtime_error("job " + submitted.job + " " + final_status.state + ": " + final_status.message);
   }
-  if (state != "done") {
-    auto status = client.Submit(Command(v1::kCommandStatus, run)).get();
-    throw std::runtime_error("run " + run + " " + state + ": " + status.status.message);
-  }
-  std::string result;
-  std::string sha;
-  std::uint32_t count = 1;
-  for (std::uint32_t i = 0; i < count; ++i) {
-    auto cmd = Command(v1::kCommandResults, run);
-    cmd.chunk_index(i);
-    auto chunk = client.Submit(std::move(cmd)).get();
-    if (!chunk.reply || !chunk.status.ok()) {
-      throw std::runtime_error("results chunk " + std::to_string(i) + ": " + chunk.status.message);
-    }
-    count = chunk.reply->chunk_count();
-    sha = chunk.reply->result_sha256();
-    result.append(chunk.reply->chunk().begin(), chunk.reply->chunk().end());
-  }
-  if (Sha256Hex(result) != sha) {
-    throw std::runtime_error("the result of run " + run + " does not match its sha256 " + sha);
-  }
-  return result;
+  return jobs.Result(submitted.job);
 }
+
+// ------------------------------------------------------------------------------ interrupts
+namespace {
+std::atomic<int> g_interrupts{0};
+extern "C" void OnInterrupt(int) { g_interrupts.fetch_add(1); }
+}  // namespace
+
+InterruptWatch::InterruptWatch() : before_(g_interrupts.load()) {
+  struct sigaction sa {};
+  sa.sa_handler = OnInterrupt;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, &old_int_);
+  sigaction(SIGTERM, &sa, &old_term_);
+}
+
+InterruptWatch::~InterruptWatch() {
+  sigaction(SIGINT, &old_int_, nullptr);
+  sigaction(SIGTERM, &old_term_, nullptr);
+}
+
+bool InterruptWatch::requested() const { return g_interrupts.load() != before_; }
 
 }  // namespace hector::cli

@@ -3,7 +3,10 @@
 // (architecture §1 "How `hector run` gets services"): the services of --services
 // auto|private|existing, the submit → status → results exchange with hector-orchestrator over the
 // command topics, and the progress line on stderr.
+#include <signal.h>
+
 #include <functional>
+#include <stdexcept>
 #include <memory>
 #include <string>
 #include <vector>
@@ -40,10 +43,28 @@ ServiceSession OpenServices(const std::string& mode, int replicas, const dds::Co
                             const std::string& run_id, const std::vector<std::string>& roles,
                             const ProgressFn& progress);
 
-/// Submits `bundle` to an orchestrator in the participant's namespace, reports its status text
-/// through `progress` while it runs (cancelling it past `timeout_s`), fetches the result chunks
-/// and checks their SHA-256: the serialized result.
+/// Submit + watch + results (issue 15): submits `bundle` as a job (its run id the submission id)
+/// to an orchestrator in the participant's namespace, reports its progress from the progress
+/// topic through `progress`, and fetches its result (chunks checked by SHA-256): the serialized
+/// result. Ctrl-C or SIGTERM cancels the job and throws Interrupted; a job that ends without a
+/// result (failed with an error, cancelled) or outlives `timeout_s` throws with its reason.
 std::string SubmitAndFetch(dds::Participant& participant, const doc::MissionBundle& bundle,
                            double timeout_s, const ProgressFn& progress);
+
+/// While alive, SIGINT and SIGTERM only count (an async-signal-safe handler); `requested()` says
+/// whether one arrived since construction. The previous handlers come back at destruction.
+class InterruptWatch {
+ public:
+  InterruptWatch();
+  ~InterruptWatch();
+  InterruptWatch(const InterruptWatch&) = delete;
+  InterruptWatch& operator=(const InterruptWatch&) = delete;
+  bool requested() const;
+
+ private:
+  int before_;
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
 
 }  // namespace hector::cli

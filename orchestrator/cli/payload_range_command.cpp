@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "result_writers.hpp"
 #include "hector/common/build_info.hpp"
 #include "hector/common/identity.hpp"
 #include "hector/config/document.hpp"
@@ -415,6 +416,16 @@ int Run(const PayloadRangeArgs& args, const dds::CommonFlags& flags) {
 }
 
 }  // namespace
+
+int WritePayloadRangeResult(const ResultPaths& paths, const job::LoadedStudy& loaded, const job::StudyResult& result) {
+  PayloadRangeArgs a;
+  a.json_path = paths.json_path;
+  a.csv_path = paths.csv_path;
+  a.plots_dir = paths.plots_dir;
+  a.missions_dir = paths.missions_dir;
+  a.quiet = paths.quiet;
+  return Output(a, loaded, result);
+}
 
 void AddPayloadRangeCommand(CLI::App& app, const dds::CommonFlags& flags,
                             std::function<int()>& run) {

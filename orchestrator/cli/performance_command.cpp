@@ -19,6 +19,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "result_writers.hpp"
 #include "hector/common/identity.hpp"
 #include "hector/mission/performance.hpp"
 #include "hector/mission/report.hpp"
@@ -317,6 +318,15 @@ int Run(const PerformanceArgs& args, const dds::CommonFlags& flags) {
 }
 
 }  // namespace
+
+int WritePerformanceResult(const ResultPaths& paths, const job::LoadedStudy& loaded, const job::StudyResult& result) {
+  PerformanceArgs a;
+  a.json_path = paths.json_path;
+  a.csv_path = paths.csv_path;
+  a.plots_dir = paths.plots_dir;
+  a.quiet = paths.quiet;
+  return Output(a, loaded, result);
+}
 
 void AddPerformanceCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run) {
   auto args = std::make_shared<PerformanceArgs>();

@@ -19,6 +19,7 @@
 #include "mission_job.hpp"
 #include "hector/proto/mission.pb.h"
 #include "orchestrator_session.hpp"
+#include "result_writers.hpp"
 
 namespace hector::cli {
 
@@ -45,12 +46,10 @@ void Progress(bool quiet, const std::string& text) { ProgressLine("hector run", 
 
 /// The mission document's published_comparisons (methodology §6), read here for the summary only:
 /// the mission loop never sees them.
-std::vector<mission::PublishedComparison> PublishedComparisons(const std::string& mission_path) {
+std::vector<mission::PublishedComparison> PublishedComparisons(const std::string& mission_path,
+                                                               const std::string& mission_text) {
   std::vector<mission::PublishedComparison> out;
-  std::ifstream in(mission_path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  auto parsed = config::ParseDocument(mission_path, text.str());
+  auto parsed = config::ParseDocument(mission_path, mission_text);
   const auto* m = dynamic_cast<const doc::Mission*>(parsed.message.get());
   if (m == nullptr) return out;
   for (const auto& p : m->published_comparisons()) {
@@ -84,20 +83,20 @@ std::vector<mission::PublishedComparison> PublishedComparisons(const std::string
   return out;
 }
 
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 int Output(const RunArgs& args, const mission::MissionResult& result) {
-  if (!args.json_path.empty()) mission::WriteTextFile(args.json_path, mission::WriteJson(result));
-  if (!args.csv_path.empty()) mission::WriteTextFile(args.csv_path, mission::WriteCsv(result));
-  if (!args.plots_dir.empty()) {
-    for (const auto& p : mission::WritePlots(result, args.plots_dir)) {
-      if (!args.quiet) std::fprintf(stderr, "hector run: wrote %s\n", p.string().c_str());
-    }
-  }
-  std::fputs(mission::FormatSummary(result).c_str(), stdout);
-  for (const auto& c : PublishedComparisons(args.mission)) {
-    std::fputs(mission::FormatComparison(result, c).c_str(), stdout);
-  }
-  std::fflush(stdout);
-  return result.status == mission::MissionStatus::kConverged ? kExitOk : kExitInvalid;
+  ResultPaths paths;
+  paths.json_path = args.json_path;
+  paths.csv_path = args.csv_path;
+  paths.plots_dir = args.plots_dir;
+  paths.quiet = args.quiet;
+  return WriteMissionResult(paths, result, args.mission, ReadText(args.mission));
 }
 
 int Run(const RunArgs& args, const dds::CommonFlags& flags) {
@@ -149,6 +148,23 @@ int Run(const RunArgs& args, const dds::CommonFlags& flags) {
 }
 
 }  // namespace
+
+int WriteMissionResult(const ResultPaths& paths, const mission::MissionResult& result,
+                       const std::string& mission_name, const std::string& mission_text) {
+  if (!paths.json_path.empty()) mission::WriteTextFile(paths.json_path, mission::WriteJson(result));
+  if (!paths.csv_path.empty()) mission::WriteTextFile(paths.csv_path, mission::WriteCsv(result));
+  if (!paths.plots_dir.empty()) {
+    for (const auto& p : mission::WritePlots(result, paths.plots_dir)) {
+      if (!paths.quiet) std::fprintf(stderr, "hector: wrote %s\n", p.string().c_str());
+    }
+  }
+  std::fputs(mission::FormatSummary(result).c_str(), stdout);
+  for (const auto& c : PublishedComparisons(mission_name, mission_text)) {
+    std::fputs(mission::FormatComparison(result, c).c_str(), stdout);
+  }
+  std::fflush(stdout);
+  return result.status == mission::MissionStatus::kConverged ? kExitOk : kExitInvalid;
+}
 
 void AddRunCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run) {
   auto args = std::make_shared<RunArgs>();

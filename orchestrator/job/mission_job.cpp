@@ -19,6 +19,7 @@
 #include "hector/dds/convert.hpp"
 #include "hector/trim/aircraft_loader.hpp"
 #include "hector/trim/trim.hpp"
+#include "study_job.hpp"
 #include "trim_wire.hpp"
 
 namespace hector::job {
@@ -39,10 +40,15 @@ using detail::Ref;
 using detail::Relative;
 
 doc::MissionBundle BuildBundle(const std::string& mission_path, const RunSettings& settings) {
+  return BuildBundleFromText(mission_path, ReadFile(mission_path), settings);
+}
+
+doc::MissionBundle BuildBundleFromText(const std::string& mission_path, const std::string& mission_text,
+                                       const RunSettings& settings) {
   doc::MissionBundle bundle;
   bundle.set_mission_name(mission_path);
-  bundle.set_mission_text(ReadFile(mission_path));
-  auto mission = mission::LoadMission(mission_path);
+  bundle.set_mission_text(mission_text);
+  auto mission = mission::ParseMission(mission_path, mission_text);
   if (!mission.mission) Fail("mission " + mission_path + " does not load", mission.diagnostics);
 
   // The aircraft and its powerplant references.
@@ -83,6 +89,15 @@ doc::MissionBundle BuildBundle(const std::string& mission_path, const RunSetting
   o->set_max_iterations(settings.max_iterations);
   o->set_run_id(settings.run_id);
   return bundle;
+}
+
+doc::MissionBundle BuildAnyBundle(const std::string& name, const std::string& text, const RunSettings& settings) {
+  if (config::ProtoMessageLine(text) == "hector.doc.Mission") return BuildBundleFromText(name, text, settings);
+  return BuildStudyBundle(name, text, settings.run_id);
+}
+
+doc::MissionBundle BuildAnyBundleFromFile(const std::string& path, const RunSettings& settings) {
+  return BuildAnyBundle(path, ReadFile(path), settings);
 }
 
 LoadedJob LoadJob(const doc::MissionBundle& bundle) {

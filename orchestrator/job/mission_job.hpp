@@ -33,6 +33,15 @@ struct RunSettings {
 /// relative to the referring file), resolves each model document with the files it references,
 /// and returns the bundle. Throws hector::ConfigError with every diagnostic (file:line:col).
 doc::MissionBundle BuildBundle(const std::string& mission_path, const RunSettings& settings);
+/// The same from the mission's text (`mission_path` names it and is the base of its relative
+/// paths).
+doc::MissionBundle BuildBundleFromText(const std::string& mission_path, const std::string& mission_text,
+                                       const RunSettings& settings);
+/// A job's bundle from any document a job runs: a mission (hector.doc.Mission) or a study (its
+/// proto-message line says which; studies take the run id only). `hector submit` and the Python
+/// client use it.
+doc::MissionBundle BuildAnyBundle(const std::string& name, const std::string& text, const RunSettings& settings);
+doc::MissionBundle BuildAnyBundleFromFile(const std::string& path, const RunSettings& settings);
 
 /// A bundle parsed into models, with the model references the requests carry.
 struct LoadedJob {

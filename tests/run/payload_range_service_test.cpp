@@ -153,7 +153,8 @@ TEST(PayloadRangeService, ATrimReplicaKilledMidStudyChangesNothing) {
   SpawnOptions so;
   so.stderr_path = dir + "/orchestrator.log";
   children.push_back(ChildProcess::Spawn(
-      {BinPath("hector-orchestrator"), "--domain-id", domain, "--namespace", ns}, so));
+      {BinPath("hector-orchestrator"), "--domain-id", domain, "--namespace", ns,
+       "--state-dir", dir + "/state"}, so));
   auto r = RunCommand({BinPath("hector"), "payload-range", "--study", Study(), "--services",
                        "existing", "--quiet", "--domain-id", domain, "--namespace", ns, "--json",
                        dir + "/svc.json", "--missions", dir + "/svc-missions"},

@@ -99,7 +99,7 @@ TEST(RunService, KilledReplicasMidMissionChangeNothing) {
   SpawnOptions so;
   so.stderr_path = dir + "/orchestrator.log";
   children.push_back(ChildProcess::Spawn({BinPath("hector-orchestrator"), "--domain-id", domain,
-                                          "--namespace", ns},
+                                          "--namespace", ns, "--state-dir", dir + "/state"},
                                          so));
   auto r = RunCommand({BinPath("hector"), "run", Mission(), "--services", "existing", "--quiet",
                        "--domain-id", domain, "--namespace", ns, "--json", dir + "/svc.json"},

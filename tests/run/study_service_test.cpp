@@ -120,7 +120,8 @@ void KillOneReplicaMidStudy(const std::string& victim_role) {
   SpawnOptions so;
   so.stderr_path = dir + "/orchestrator.log";
   children.push_back(ChildProcess::Spawn(
-      {BinPath("hector-orchestrator"), "--domain-id", domain, "--namespace", ns}, so));
+      {BinPath("hector-orchestrator"), "--domain-id", domain, "--namespace", ns,
+       "--state-dir", dir + "/state"}, so));
   auto r = RunCommand({BinPath("hector"), "performance", "--study", Study(), "--services", "existing",
                        "--quiet", "--domain-id", domain, "--namespace", ns, "--json", dir + "/svc.json"},
                       120s);

@@ -27,10 +27,11 @@ struct ServiceFleet {
       SpawnOptions o;
       o.stderr_path = dir + "/" + r + ".log";
       o.working_dir = dir;
-      children.emplace(r, ChildProcess::Spawn({BinPath("hector-" + r), "--domain-id",
-                                               std::to_string(TestDomain()), "--namespace", ns,
-                                               "--log-level", "info"},
-                                              o));
+      std::vector<std::string> argv = {BinPath("hector-" + r), "--domain-id", std::to_string(TestDomain()),
+                                       "--namespace", ns, "--log-level", "info"};
+      // The orchestrator's job store lives in the test's directory, never in the user's.
+      if (r == "orchestrator") argv.insert(argv.end(), {"--state-dir", dir + "/orchestrator-state"});
+      children.emplace(r, ChildProcess::Spawn(argv, o));
     }
   }
 

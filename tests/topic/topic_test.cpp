@@ -116,8 +116,8 @@ TEST(Topic, ListShowsTheV1TopicsOfTheServicesWithTheirTypes) {
       {"hector/v1/emissions/reply", "hector::v1::EmissionsReply"},
       {"hector/v1/equilibrium/request", "hector::v1::EquilibriumRequest"},
       {"hector/v1/equilibrium/reply", "hector::v1::EquilibriumReply"},
-      {"hector/v1/orchestrator/command", "hector::v1::OrchestratorCommand"},
-      {"hector/v1/orchestrator/command_reply", "hector::v1::OrchestratorCommandReply"},
+      {"hector/v2/job/command", "hector::v2::JobCommand"},
+      {"hector/v2/job/command_reply", "hector::v2::JobCommandReply"},
   };
   // Discovery is eventually consistent: a fresh CLI participant reports what it discovered
   // within its wait, so a loaded machine may need a second look (at most three runs).

@@ -20,6 +20,7 @@
 #include "engine_msgs.h"
 #include "hector/dds/topic_monitor.hpp"
 #include "node_status.h"
+#include "job_msgs.h"
 #include "orchestrator_msgs.h"
 #include "trim_msgs.h"
 
@@ -51,9 +52,15 @@ const std::map<std::string, Keys> kTopLevelKeys = {
     {"hector::v1::EmissionsReply", {"header", "status", "points"}},
     {"hector::v1::EquilibriumRequest", {"header", "thermo", "options", "points"}},
     {"hector::v1::EquilibriumReply", {"header", "status", "points"}},
-    {"hector::v1::OrchestratorCommand", {"header", "verb", "run", "chunk_index", "bundle"}},
-    {"hector::v1::OrchestratorCommandReply",
-     {"header", "status", "run", "state", "chunk_index", "chunk_count", "result_sha256", "chunk"}},
+    {"hector::v2::JobCommand",
+     {"header", "verb", "job", "submission_id", "priority", "payload", "point", "chunk_index",
+      "bundle"}},
+    {"hector::v2::JobCommandReply",
+     {"header", "status", "queue_full", "jobs", "chunk_index", "chunk_count", "payload_sha256",
+      "chunk"}},
+    {"hector::v2::JobProgress", {"job", "info", "stage", "iteration", "updated_at_ms"}},
+    {"hector::v2::JobPointEvent",
+     {"job", "orchestrator", "index", "points_total", "label", "status", "fuel_burn_kg"}},
     {"hector::v1::NodeStatus",
      {"instance_id", "role", "host", "pid", "version", "interface_hash", "namespace_name", "state",
       "heartbeat_seq", "heartbeat_unix_ns", "load", "per_point_cost_s", "requests_served"}},
@@ -258,25 +265,51 @@ const std::map<std::string, std::function<void(void*)>> kFill = {
        r.warm_start({2100.0, 3.5, -10.0});
        s.points({r});
      }},
-    {"hector::v1::OrchestratorCommand",
+    {"hector::v2::JobCommand",
      [](void* p) {
-       auto& s = *static_cast<v1::OrchestratorCommand*>(p);
+       auto& s = *static_cast<v2::JobCommand*>(p);
        s.header(Header());
-       s.verb(v1::kCommandSubmit);
-       s.run("run-7");
+       s.verb(v2::kJobSubmit);
+       s.submission_id("sub-7");
+       s.priority(3);
        s.bundle({0x00, 0xff, 0x10});
      }},
-    {"hector::v1::OrchestratorCommandReply",
+    {"hector::v2::JobCommandReply",
      [](void* p) {
-       auto& s = *static_cast<v1::OrchestratorCommandReply*>(p);
+       auto& s = *static_cast<v2::JobCommandReply*>(p);
        s.header(Reply());
        s.status(St(v1::kShuttingDown, "bye"));
-       s.run("run-7");
-       s.state("running");
+       v2::JobInfo info;
+       info.job("orchestrator-h-1-x/7");
+       info.state(v2::kJobRunning);
+       info.kind("sweep");
+       info.started_at_ms(-1);
+       s.jobs({info});
        s.chunk_index(1);
        s.chunk_count(3);
-       s.result_sha256(std::string(64, 'b'));
+       s.payload_sha256(std::string(64, 'b'));
        s.chunk({0xde, 0xad});
+     }},
+    {"hector::v2::JobProgress",
+     [](void* p) {
+       auto& s = *static_cast<v2::JobProgress*>(p);
+       s.job("orchestrator-h-1-x/7");
+       v2::JobInfo info;
+       info.job("orchestrator-h-1-x/7");
+       info.state(v2::kJobFailed);
+       info.failure("diverged");
+       s.info(info);
+       s.stage("study");
+     }},
+    {"hector::v2::JobPointEvent",
+     [](void* p) {
+       auto& s = *static_cast<v2::JobPointEvent*>(p);
+       s.job("orchestrator-h-1-x/7");
+       s.index(11);
+       s.points_total(12);
+       s.label("payload_kg=300 isa_dev_K=10");
+       s.status("converged");
+       s.fuel_burn_kg(61.5);
      }},
     {"hector::v1::NodeStatus",
      [](void* p) {
@@ -373,7 +406,7 @@ TEST(TopicTypeRegistry, DefaultAndFilledSamplesRoundTripWithTheirIdlKeys) {
       EXPECT_EQ(h["request_id"], 42);
       EXPECT_EQ(h["target_instance"], "trim-a");
     }
-    if (filled.contains("status")) {
+    if (filled.contains("status") && filled["status"].is_object()) {  // JobPointEvent: a string
       EXPECT_EQ(KeysOf(filled["status"]), kStatusKeys);
     }
     ts.delete_data(sample);
@@ -435,10 +468,14 @@ TEST(TopicTypeRegistry, NestedStructsSequencesAndEnumsPrintByName) {
                                            "iterations", "summary", "warm_start"}));
   EXPECT_EQ(eq["points"][0]["species"][1], "NO");
 
-  auto command = Filled("hector::v1::OrchestratorCommand");
-  EXPECT_EQ(command["verb"], "kCommandSubmit");
+  auto command = Filled("hector::v2::JobCommand");
+  EXPECT_EQ(command["verb"], "kJobSubmit");
   EXPECT_EQ(command["bundle"], "00ff10");  // octets as hex
-  EXPECT_EQ(Filled("hector::v1::OrchestratorCommandReply")["chunk"], "dead");
+  auto reply = Filled("hector::v2::JobCommandReply");
+  EXPECT_EQ(reply["chunk"], "dead");
+  EXPECT_EQ(reply["jobs"][0]["state"], "kJobRunning");
+  EXPECT_EQ(reply["jobs"][0]["started_at_ms"], -1);
+  EXPECT_EQ(Filled("hector::v2::JobProgress")["info"]["failure"], "diverged");
 
   auto status = Filled("hector::v1::NodeStatus");
   EXPECT_EQ(status["state"], "kNodeBusy");

@@ -31,7 +31,12 @@ CREATE TABLE IF NOT EXISTS jobs (
   finished_at_ms INTEGER,
   points_done INTEGER NOT NULL DEFAULT 0,
   points_total INTEGER NOT NULL DEFAULT 0,
-  message TEXT NOT NULL DEFAULT ''
+  message TEXT NOT NULL DEFAULT '',
+  failure TEXT NOT NULL DEFAULT ''
+);
+CREATE TABLE IF NOT EXISTS meta (
+  key TEXT PRIMARY KEY,
+  value TEXT NOT NULL
 );
 CREATE TABLE IF NOT EXISTS transitions (
   job TEXT NOT NULL REFERENCES jobs(job) ON DELETE CASCADE,
@@ -51,7 +56,7 @@ CREATE INDEX IF NOT EXISTS transitions_job ON transitions(job);
 
 constexpr const char* kJobColumns =
     "job, submission_id, kind, name, priority, state, bundle_sha256, result_sha256, "
-    "submitted_at_ms, started_at_ms, finished_at_ms, points_done, points_total, message";
+    "submitted_at_ms, started_at_ms, finished_at_ms, points_done, points_total, message, failure";
 
 /// One prepared statement (finalized on scope exit) with typed binds.
 class Statement {
@@ -151,6 +156,7 @@ JobRecord ReadJob(const Statement& s) {
   j.points_done = static_cast<std::uint64_t>(s.Int(11));
   j.points_total = static_cast<std::uint64_t>(s.Int(12));
   j.message = s.Text(13);
+  j.failure = s.Text(14);
   return j;
 }
 
@@ -267,7 +273,8 @@ SubmitOutcome JobStore::Submit(const std::string& submission_id, const std::stri
   }
   const std::string sha = Sha256Hex(bundle);
   PutDocument(db_, sha, bundle);
-  Statement seq(db_, "SELECT COALESCE(MAX(seq), 0) + 1 FROM jobs");
+  // sqlite_sequence only grows: a job id is never reused, even after Retain removed the newest.
+  Statement seq(db_, "SELECT COALESCE((SELECT seq FROM sqlite_sequence WHERE name = 'jobs'), 0) + 1");
   seq.Step();
   const std::string job = instance_ + "/" + std::to_string(seq.Int(0));
   const auto now = NowMs();
@@ -316,12 +323,28 @@ JobRecord JobStore::MoveLocked(const std::string& job, JobState to, const std::s
   return *FindLocked("job", job);
 }
 
-JobRecord JobStore::Move(const std::string& job, JobState to, const std::string& message) {
+JobRecord JobStore::Move(const std::string& job, JobState to, const std::string& message,
+                         const std::string& failure) {
   std::lock_guard lock(mutex_);
   Transaction tx(db_);
   auto r = MoveLocked(job, to, message, NowMs());
+  if (!failure.empty()) {
+    Statement(db_, "UPDATE jobs SET failure = ?2 WHERE job = ?1").Bind(1, job).Bind(2, failure).Run();
+    r.failure = failure;
+  }
   tx.Commit();
   return r;
+}
+
+std::string JobStore::Identity(const std::string& proposed) {
+  std::lock_guard lock(mutex_);
+  Transaction tx(db_);
+  Statement(db_, "INSERT OR IGNORE INTO meta(key, value) VALUES('instance', ?1)").Bind(1, proposed).Run();
+  Statement s(db_, "SELECT value FROM meta WHERE key = 'instance'");
+  s.Step();
+  instance_ = s.Text(0);
+  tx.Commit();
+  return instance_;
 }
 
 void JobStore::SetProgress(const std::string& job, std::uint64_t done, std::uint64_t total,
@@ -333,7 +356,7 @@ void JobStore::SetProgress(const std::string& job, std::uint64_t done, std::uint
 }
 
 JobRecord JobStore::Finish(const std::string& job, JobState final_state, const std::string& result,
-                           const std::string& message) {
+                           const std::string& message, const std::string& failure) {
   if (final_state != JobState::kSucceeded && final_state != JobState::kFailed) {
     throw StoreError("job store: finish " + job + ": a result ends succeeded or failed, not " +
                      JobStateName(final_state));
@@ -343,8 +366,13 @@ JobRecord JobStore::Finish(const std::string& job, JobState final_state, const s
   const std::string sha = Sha256Hex(result);
   PutDocument(db_, sha, result);
   auto r = MoveLocked(job, final_state, message, NowMs());
-  Statement(db_, "UPDATE jobs SET result_sha256 = ?2 WHERE job = ?1").Bind(1, job).Bind(2, sha).Run();
+  Statement(db_, "UPDATE jobs SET result_sha256 = ?2, failure = ?3 WHERE job = ?1")
+      .Bind(1, job)
+      .Bind(2, sha)
+      .Bind(3, failure)
+      .Run();
   r.result_sha256 = sha;
+  r.failure = failure;
   tx.Commit();
   return r;
 }
@@ -369,6 +397,14 @@ std::vector<std::pair<std::uint64_t, std::string>> JobStore::Points(const std::s
   std::vector<std::pair<std::uint64_t, std::string>> out;
   while (s.Step()) out.emplace_back(static_cast<std::uint64_t>(s.Int(0)), s.Bytes(1));
   return out;
+}
+
+std::optional<std::string> JobStore::Point(const std::string& job, std::uint64_t index) const {
+  std::lock_guard lock(mutex_);
+  Statement s(db_, "SELECT d.bytes FROM points p JOIN documents d ON d.sha256 = p.result_sha256 WHERE p.job = ?1 AND p.idx = ?2");
+  s.Bind(1, job).Bind(2, static_cast<std::int64_t>(index));
+  if (!s.Step()) return std::nullopt;
+  return s.Bytes(0);
 }
 
 std::optional<JobRecord> JobStore::Find(const std::string& job) const {

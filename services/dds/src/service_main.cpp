@@ -68,6 +68,21 @@ int RunService(int argc, char** argv, const ServiceSpec& spec) {
     std::fprintf(stderr, "hector-%s: %s\n", spec.role.c_str(), e.what());
     return 2;
   }
+  if (spec.resolve_instance) {
+    try {
+      const std::string resolved = spec.resolve_instance(flags, instance_id);
+      if (resolved != instance_id) {
+        instance_id = resolved;
+        SetupLogging(instance_id, flags.log_level);
+      }
+    } catch (const ConfigError& e) {
+      spdlog::error("{}", e.what());
+      return 2;
+    } catch (const std::exception& e) {
+      spdlog::error("start-up failed: {}", e.what());
+      return 1;
+    }
+  }
 
   try {
     Participant participant(ToParticipantOptions(flags, spec.role, instance_id));
@@ -94,6 +109,7 @@ int RunService(int argc, char** argv, const ServiceSpec& spec) {
       shutdown.Wait();
       spdlog::info("signal {} received: stopping", shutdown.signal_number());
       status.SetState(v1::kNodeStopping);
+      if (spec.before_stop) spec.before_stop();
       queue.Stop();  // answers queued requests, and any arriving from now on, kShuttingDown
       // Grace period: clients see the `stopping` status and stop sending before the readers go,
       // so a request they send is still answered (kShuttingDown) rather than lost.

@@ -10,6 +10,7 @@
 #include "engine_msgsPubSubTypes.h"
 #include "hector_commonPubSubTypes.h"
 #include "node_statusPubSubTypes.h"
+#include "job_msgsPubSubTypes.h"
 #include "orchestrator_msgsPubSubTypes.h"
 #include "trim_msgsPubSubTypes.h"
 
@@ -28,7 +29,9 @@ Json J(v1::StatusCode v);
 Json J(v1::Termination v);
 Json J(v1::NodeState v);
 Json J(v1::InflowModel v);
-Json J(v1::CommandVerb v);
+Json J(v2::JobState v);
+Json J(v2::JobVerb v);
+Json J(v2::JobPayload v);
 Json J(const v1::Status& s);
 Json J(const v1::RequestHeader& s);
 Json J(const v1::ReplyHeader& s);
@@ -59,8 +62,11 @@ Json J(const v1::EquilibriumPointRequest& s);
 Json J(const v1::EquilibriumRequest& s);
 Json J(const v1::EquilibriumPointResult& s);
 Json J(const v1::EquilibriumReply& s);
-Json J(const v1::OrchestratorCommand& s);
-Json J(const v1::OrchestratorCommandReply& s);
+Json J(const v2::JobInfo& s);
+Json J(const v2::JobCommand& s);
+Json J(const v2::JobCommandReply& s);
+Json J(const v2::JobProgress& s);
+Json J(const v2::JobPointEvent& s);
 Json J(const v1::MissionProgress& s);
 Json J(const v1::MissionSegment& s);
 Json J(const v1::ModelRequest& s);
@@ -135,16 +141,43 @@ Json J(v1::InflowModel v) {
   return Unknown(static_cast<int>(v));
 }
 
-Json J(v1::CommandVerb v) {
+#define HECTOR_ENUM2_CASE(name) \
+  case v2::name:                \
+    return Json(#name);
+
+Json J(v2::JobState v) {
   switch (v) {
-    HECTOR_ENUM_CASE(kCommandPing)
-    HECTOR_ENUM_CASE(kCommandSubmit)
-    HECTOR_ENUM_CASE(kCommandStatus)
-    HECTOR_ENUM_CASE(kCommandCancel)
-    HECTOR_ENUM_CASE(kCommandResults)
+    HECTOR_ENUM2_CASE(kJobQueued)
+    HECTOR_ENUM2_CASE(kJobRunning)
+    HECTOR_ENUM2_CASE(kJobSucceeded)
+    HECTOR_ENUM2_CASE(kJobFailed)
+    HECTOR_ENUM2_CASE(kJobCancelled)
   }
   return Unknown(static_cast<int>(v));
 }
+
+Json J(v2::JobVerb v) {
+  switch (v) {
+    HECTOR_ENUM2_CASE(kJobPing)
+    HECTOR_ENUM2_CASE(kJobSubmit)
+    HECTOR_ENUM2_CASE(kJobStatus)
+    HECTOR_ENUM2_CASE(kJobList)
+    HECTOR_ENUM2_CASE(kJobCancel)
+    HECTOR_ENUM2_CASE(kJobFetch)
+  }
+  return Unknown(static_cast<int>(v));
+}
+
+Json J(v2::JobPayload v) {
+  switch (v) {
+    HECTOR_ENUM2_CASE(kPayloadResult)
+    HECTOR_ENUM2_CASE(kPayloadPointResult)
+    HECTOR_ENUM2_CASE(kPayloadBundle)
+  }
+  return Unknown(static_cast<int>(v));
+}
+#undef HECTOR_ENUM2_CASE
+
 Json J(v1::EquilibriumProblem v) {
   switch (v) {
     HECTOR_ENUM_CASE(kProblemHP)
@@ -443,26 +476,72 @@ Json J(const v1::EquilibriumReply& s) {
   return j;
 }
 
-Json J(const v1::OrchestratorCommand& s) {
+Json J(const v2::JobInfo& s) {
+  Json j = Json::object();
+  F(job);
+  F(orchestrator);
+  F(submission_id);
+  F(kind);
+  F(name);
+  F(priority);
+  F(state);
+  F(failure);
+  F(has_result);
+  F(points_done);
+  F(points_total);
+  F(submitted_at_ms);
+  F(started_at_ms);
+  F(finished_at_ms);
+  F(message);
+  return j;
+}
+
+Json J(const v2::JobCommand& s) {
   Json j = Json::object();
   F(header);
   F(verb);
-  F(run);
+  F(job);
+  F(submission_id);
+  F(priority);
+  F(payload);
+  F(point);
   F(chunk_index);
   F(bundle);
   return j;
 }
 
-Json J(const v1::OrchestratorCommandReply& s) {
+Json J(const v2::JobCommandReply& s) {
   Json j = Json::object();
   F(header);
   F(status);
-  F(run);
-  F(state);
+  F(queue_full);
+  F(jobs);
   F(chunk_index);
   F(chunk_count);
-  F(result_sha256);
+  F(payload_sha256);
   F(chunk);
+  return j;
+}
+
+Json J(const v2::JobProgress& s) {
+  Json j = Json::object();
+  F(job);
+  F(info);
+  F(stage);
+  F(iteration);
+  F(updated_at_ms);
+  return j;
+}
+
+Json J(const v2::JobPointEvent& s) {
+  Json j = Json::object();
+  F(job);
+  F(orchestrator);
+  F(index);
+  F(points_total);
+  F(label);
+  F(status);
+  F(fuel_burn_kg);
   return j;
 }
 
@@ -570,8 +649,10 @@ std::vector<TopicType> MakeRegistry() {
       Entry<v1::EmissionsReply, v1::EmissionsReplyPubSubType>(),
       Entry<v1::EquilibriumRequest, v1::EquilibriumRequestPubSubType>(),
       Entry<v1::EquilibriumReply, v1::EquilibriumReplyPubSubType>(),
-      Entry<v1::OrchestratorCommand, v1::OrchestratorCommandPubSubType>(),
-      Entry<v1::OrchestratorCommandReply, v1::OrchestratorCommandReplyPubSubType>(),
+      Entry<v2::JobCommand, v2::JobCommandPubSubType>(),
+      Entry<v2::JobCommandReply, v2::JobCommandReplyPubSubType>(),
+      Entry<v2::JobProgress, v2::JobProgressPubSubType>(),
+      Entry<v2::JobPointEvent, v2::JobPointEventPubSubType>(),
       Entry<v1::NodeStatus, v1::NodeStatusPubSubType>(),
       Entry<v1::MissionProgress, v1::MissionProgressPubSubType>(),
       Entry<v1::MissionSegment, v1::MissionSegmentPubSubType>(),

@@ -54,6 +54,7 @@ struct JobRecord {
   std::uint64_t points_done = 0;
   std::uint64_t points_total = 0;
   std::string message;  // the last transition's reason or the progress line
+  std::string failure;  // failed: infeasible | diverged | not-converged | error
 };
 
 struct Transition {
@@ -85,7 +86,8 @@ class JobStore {
 
   /// Moves a job to `to`, recording the transition; throws StoreError for an unknown job or an
   /// illegal transition (the job is left unchanged).
-  JobRecord Move(const std::string& job, JobState to, const std::string& message);
+  JobRecord Move(const std::string& job, JobState to, const std::string& message,
+                 const std::string& failure = "");
 
   /// Progress of a running job (no transition recorded).
   void SetProgress(const std::string& job, std::uint64_t done, std::uint64_t total,
@@ -94,11 +96,13 @@ class JobStore {
   /// Stores the result (by hash) and moves the job to `final_state` (succeeded, or failed with
   /// an infeasible / diverged result) in one transaction.
   JobRecord Finish(const std::string& job, JobState final_state, const std::string& result,
-                   const std::string& message);
+                   const std::string& message, const std::string& failure = "");
 
   /// Sweep checkpoints: the result of point `index`, kept across a restart.
   void SavePoint(const std::string& job, std::uint64_t index, const std::string& result);
   std::vector<std::pair<std::uint64_t, std::string>> Points(const std::string& job) const;
+  /// The stored result of one point; nullopt when it has none.
+  std::optional<std::string> Point(const std::string& job, std::uint64_t index) const;
 
   std::optional<JobRecord> Find(const std::string& job) const;
   std::optional<JobRecord> FindBySubmission(const std::string& submission_id) const;
@@ -126,6 +130,11 @@ class JobStore {
                                   std::int64_t now_ms);
 
   const std::string& path() const { return path_; }
+
+  /// The orchestrator identity this store belongs to: the first call on a new store records
+  /// `proposed`; every later call (a restart) returns the recorded one, so the job ids a client
+  /// holds keep naming a live orchestrator. New job ids use it.
+  std::string Identity(const std::string& proposed);
 
  private:
   JobRecord MoveLocked(const std::string& job, JobState to, const std::string& message, std::int64_t now_ms);

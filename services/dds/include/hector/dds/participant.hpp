@@ -72,8 +72,11 @@ inline constexpr const char* kEquilibriumRequest = "hector/v1/equilibrium/reques
 inline constexpr const char* kEquilibriumReply = "hector/v1/equilibrium/reply";
 inline constexpr const char* kModelRequest = "hector/v1/model/request";
 inline constexpr const char* kModelReply = "hector/v1/model/reply";
-inline constexpr const char* kOrchestratorCommand = "hector/v1/orchestrator/command";
-inline constexpr const char* kOrchestratorCommandReply = "hector/v1/orchestrator/command_reply";
+// v2 (issue 15): the durable job protocol of hector-orchestrator.
+inline constexpr const char* kJobCommand = "hector/v2/job/command";
+inline constexpr const char* kJobCommandReply = "hector/v2/job/command_reply";
+inline constexpr const char* kJobProgress = "hector/v2/job/progress";
+inline constexpr const char* kJobPoint = "hector/v2/job/point";
 inline constexpr const char* kMissionProgress = "hector/v1/mission/progress";
 inline constexpr const char* kMissionSegment = "hector/v1/mission/segment";
 }  // namespace topics

@@ -14,6 +14,9 @@ inline constexpr const char* kStatusWriterProfile = "hector.status.writer";
 inline constexpr const char* kStatusReaderProfile = "hector.status.reader";
 inline constexpr const char* kProgressWriterProfile = "hector.progress.writer";
 inline constexpr const char* kSegmentWriterProfile = "hector.segment.writer";
+inline constexpr const char* kJobProgressWriterProfile = "hector.job.progress.writer";
+inline constexpr const char* kJobProgressReaderProfile = "hector.job.progress.reader";
+inline constexpr const char* kJobPointReaderProfile = "hector.job.point.reader";
 
 /// The embedded topic QoS (services/dds/builtin_qos.xml).
 std::string_view BuiltinQosXml();

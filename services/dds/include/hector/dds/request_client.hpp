@@ -101,12 +101,15 @@ class RequestClient {
   RequestClient(const RequestClient&) = delete;
   RequestClient& operator=(const RequestClient&) = delete;
 
-  /// Queues one request (its header is filled here) and returns its result-to-be.
-  std::future<Result> Submit(Request request) {
+  /// Queues one request (its header is filled here) and returns its result-to-be. A non-empty
+  /// `target` pins it to that replica (every attempt goes there; it waits for that replica to be
+  /// ready, up to the timeout): commands about state one replica holds, e.g. a job.
+  std::future<Result> Submit(Request request, std::string target = {}) {
     std::lock_guard lock(mutex_);
     auto id = ++next_id_;
     auto& p = pending_[id];
     p.id = id;
+    p.pinned = std::move(target);
     p.request = std::move(request);
     p.submitted = Clock::now();
     p.deadline = p.submitted + options_.timeout;
@@ -172,6 +175,7 @@ class RequestClient {
     std::uint32_t attempts = 0;
     bool in_flight = false;
     std::string target;
+    std::string pinned;  // non-empty: only this replica may answer
     std::vector<std::string> tried;
     std::string last_problem;
   };
@@ -302,8 +306,14 @@ class RequestClient {
     return r;
   }
 
-  /// Chooses a ready replica for `p`: untried first, then the least loaded.
+  /// Chooses a ready replica for `p`: its pinned replica if any, else untried first, then the
+  /// least loaded.
   std::optional<std::string> Choose(const Pending& p) {
+    if (!p.pinned.empty()) {
+      auto it = replicas_state_.find(p.pinned);
+      if (it == replicas_state_.end() || !it->second.ready) return std::nullopt;
+      return p.pinned;
+    }
     std::optional<std::string> best;
     std::size_t best_load = 0;
     bool best_untried = false;
@@ -377,7 +387,8 @@ class RequestClient {
     auto target = Choose(p);
     if (!target || p.not_before > now) {
       queue_.push_back(id);
-      return target ? SendOutcome::kRequeued : SendOutcome::kNoReplica;
+      // A pinned request waiting for its replica does not hold back the others.
+      return target || !p.pinned.empty() ? SendOutcome::kRequeued : SendOutcome::kNoReplica;
     }
     ++p.attempts;
     p.target = *target;
@@ -421,7 +432,8 @@ class RequestClient {
           queue_.erase(std::remove(queue_.begin(), queue_.end(), id), queue_.end());
           ++counters_.timed_out;
           std::string why = p.attempts == 0
-                                ? "no live " + options_.role + " replica"
+                                ? (p.pinned.empty() ? "no live " + options_.role + " replica"
+                                                    : p.pinned + " is not live")
                                 : std::to_string(p.attempts) + " attempt(s) on " + TriedList(p);
           Complete(p, {p.attempts == 0 ? StatusCode::kUnavailable : StatusCode::kTimeout,
                        "request " + std::to_string(id) + " of client " + client_id_ +

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "hector/dds/common_flags.hpp"
 #include "hector/dds/participant.hpp"
 #include "hector/dds/request_server.hpp"
 #include "hector/dds/work_queue.hpp"
@@ -21,6 +22,15 @@ struct ServiceSpec {
       make_servers;
   /// Optional extra flags of this executable (registered before parsing).
   std::function<void(CLI::App&)> add_flags;
+  /// Optional, after parsing and before the participant exists: the instance id to use, given the
+  /// flags and the proposed id (<role>-<host>-<pid>-<start> or --instance-name). A service with
+  /// durable state (the orchestrator's job store) keeps its identity across restarts here. Throws
+  /// ConfigError (exit 2) or another exception (exit 1) with the reason.
+  std::function<std::string(const CommonFlags&, const std::string& proposed)> resolve_instance;
+  /// Optional, on SIGINT/SIGTERM after the node status says `stopping` and before the work queue
+  /// stops (requests are still served while it runs): e.g. the orchestrator stops intake and lets
+  /// its running jobs finish or checkpoint within its grace period.
+  std::function<void()> before_stop;
 };
 
 /// The whole life of a service process: flags, logging, participant, servers, NodeStatus

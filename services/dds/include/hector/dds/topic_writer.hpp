@@ -35,6 +35,11 @@ class TopicWriter {
     return ok;
   }
   std::uint64_t failures() const { return failures_.load(); }
+  /// Unregisters the instance of a keyed sample (readers drop it; TRANSIENT_LOCAL stops replaying it).
+  bool Unregister(const T& sample) {
+    return writer_->unregister_instance(const_cast<T*>(&sample), eprosima::fastrtps::rtps::c_InstanceHandle_Unknown) ==
+           ReturnCode_t::RETCODE_OK;
+  }
 
  private:
   Participant& participant_;

@@ -1,0 +1,348 @@
+#include "hector/client/job_client.hpp"
+
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+
+#include <algorithm>
+#include <condition_variable>
+#include <ctime>
+#include <deque>
+#include <map>
+#include <mutex>
+
+#include "hector/common/identity.hpp"
+#include "hector/common/sha256.hpp"
+#include "hector/dds/profiles.hpp"
+#include "hector/dds/request_client.hpp"
+#include "job_msgsPubSubTypes.h"
+
+namespace hector::client {
+
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+
+using CommandClient = dds::RequestClient<v2::JobCommand, v2::JobCommandPubSubType, v2::JobCommandReply,
+                                         v2::JobCommandReplyPubSubType>;
+
+const char* StateName(v2::JobState s) {
+  switch (s) {
+    case v2::kJobQueued: return "queued";
+    case v2::kJobRunning: return "running";
+    case v2::kJobSucceeded: return "succeeded";
+    case v2::kJobFailed: return "failed";
+    case v2::kJobCancelled: return "cancelled";
+  }
+  return "unknown";
+}
+
+JobStatus FromWire(const v2::JobInfo& i) {
+  JobStatus s;
+  s.job = i.job();
+  s.orchestrator = i.orchestrator();
+  s.submission_id = i.submission_id();
+  s.kind = i.kind();
+  s.name = i.name();
+  s.priority = i.priority();
+  s.state = StateName(i.state());
+  s.failure = i.failure();
+  s.has_result = i.has_result();
+  s.points_done = i.points_done();
+  s.points_total = i.points_total();
+  s.submitted_at_ms = i.submitted_at_ms();
+  if (i.started_at_ms() >= 0) s.started_at_ms = i.started_at_ms();
+  if (i.finished_at_ms() >= 0) s.finished_at_ms = i.finished_at_ms();
+  s.message = i.message();
+  return s;
+}
+
+v2::JobCommand Command(v2::JobVerb verb, const std::string& job = "") {
+  v2::JobCommand c;
+  c.verb(verb);
+  c.job(job);
+  return c;
+}
+
+/// A typed reader whose listener hands every valid sample to `on_sample`.
+template <class T, class PubSub>
+class Reader final : public fdds::DataReaderListener {
+ public:
+  Reader(dds::Participant& participant, const std::string& topic, const char* profile,
+         std::function<void(T&&)> on_sample)
+      : participant_(participant), on_sample_(std::move(on_sample)) {
+    auto* t = participant_.GetTopic(topic, fdds::TypeSupport(new PubSub()));
+    reader_ = participant_.subscriber()->create_datareader_with_profile(t, profile, this,
+                                                                        fdds::StatusMask::data_available());
+    if (reader_ == nullptr) throw std::runtime_error("cannot create a reader of " + topic + " (" + profile + ")");
+  }
+  ~Reader() override {
+    reader_->set_listener(nullptr);
+    participant_.subscriber()->delete_datareader(reader_);
+  }
+  void on_data_available(fdds::DataReader* reader) override {
+    for (;;) {
+      T sample;
+      fdds::SampleInfo info;
+      if (reader->take_next_sample(&sample, &info) != ReturnCode_t::RETCODE_OK) return;
+      if (info.valid_data) on_sample_(std::move(sample));
+    }
+  }
+
+ private:
+  dds::Participant& participant_;
+  std::function<void(T&&)> on_sample_;
+  fdds::DataReader* reader_ = nullptr;
+};
+
+}  // namespace
+
+std::string OrchestratorOf(const std::string& job) {
+  const auto slash = job.rfind('/');
+  if (slash == std::string::npos || slash == 0) {
+    throw JobError("kBadRequest", "job id '" + job + "' violates: \"<orchestrator instance>/<n>\" (as "
+                                  "`hector submit` prints it)");
+  }
+  return job.substr(0, slash);
+}
+
+std::string IsoUtc(std::int64_t ms) {
+  const std::time_t t = static_cast<std::time_t>(ms / 1000);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char text[96];
+  std::snprintf(text, sizeof text, "%04d-%02d-%02dT%02d:%02d:%02d.%03dZ", tm.tm_year + 1900, tm.tm_mon + 1,
+                tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec, static_cast<int>(ms % 1000));
+  return text;
+}
+
+struct JobClient::Impl {
+  dds::Participant& participant;
+  JobClientOptions options;
+  std::unique_ptr<CommandClient> client;
+  std::mutex mutex;
+  std::condition_variable cv;
+  std::map<std::string, std::pair<std::uint64_t, v2::JobProgress>> latest;  // job -> (seq, sample)
+  std::deque<v2::JobPointEvent> points;
+  std::uint64_t seq = 0;
+  std::unique_ptr<Reader<v2::JobProgress, v2::JobProgressPubSubType>> progress_reader;
+  std::unique_ptr<Reader<v2::JobPointEvent, v2::JobPointEventPubSubType>> point_reader;
+
+  Impl(dds::Participant& p, JobClientOptions o) : participant(p), options(o) {
+    dds::ClientOptions co;
+    co.role = "orchestrator";
+    co.request_topic = dds::topics::kJobCommand;
+    co.reply_topic = dds::topics::kJobCommandReply;
+    co.timeout = options.command_timeout;
+    co.max_attempts = 4;
+    co.window = 16;
+    client = std::make_unique<CommandClient>(participant, co);
+    progress_reader = std::make_unique<Reader<v2::JobProgress, v2::JobProgressPubSubType>>(
+        participant, dds::topics::kJobProgress, dds::kJobProgressReaderProfile, [this](v2::JobProgress&& s) {
+          {
+            std::lock_guard lock(mutex);
+            latest[s.job()] = {++seq, std::move(s)};
+          }
+          cv.notify_all();
+        });
+    point_reader = std::make_unique<Reader<v2::JobPointEvent, v2::JobPointEventPubSubType>>(
+        participant, dds::topics::kJobPoint, dds::kJobPointReaderProfile, [this](v2::JobPointEvent&& e) {
+          {
+            std::lock_guard lock(mutex);
+            points.push_back(std::move(e));
+            if (points.size() > 100000) points.pop_front();
+          }
+          cv.notify_all();
+        });
+  }
+
+  /// One command to `target`; throws JobError unless the reply is kOk (or `accept` accepts it).
+  v2::JobCommandReply Call(v2::JobCommand command, const std::string& target, dds::CallResult<v2::JobCommandReply>* out = nullptr) {
+    auto r = client->Submit(std::move(command), target).get();
+    if (out != nullptr) *out = r;
+    if (!r.reply) {
+      throw JobError(std::string(ToString(r.status.code)),
+                     "orchestrator " + target + " did not answer: " + r.status.message);
+    }
+    if (!r.status.ok()) throw JobError(std::string(ToString(r.status.code)), r.status.message);
+    return *r.reply;
+  }
+
+  std::string Fetch(const std::string& job, v2::JobPayload payload, std::uint64_t point) {
+    const std::string target = OrchestratorOf(job);
+    std::string bytes;
+    std::string sha;
+    std::uint32_t count = 1;
+    for (std::uint32_t i = 0; i < count; ++i) {
+      auto c = Command(v2::kJobFetch, job);
+      c.payload(payload);
+      c.point(point);
+      c.chunk_index(i);
+      auto r = Call(std::move(c), target);
+      if (i == 0) {
+        count = r.chunk_count();
+        sha = r.payload_sha256();
+      } else if (r.payload_sha256() != sha) {
+        throw JobError("kFailed", "job " + job + ": its payload changed while it was fetched");
+      }
+      bytes.append(r.chunk().begin(), r.chunk().end());
+    }
+    if (Sha256Hex(bytes) != sha) {
+      throw JobError("kFailed", "job " + job + ": the fetched payload does not match its sha256 " + sha);
+    }
+    return bytes;
+  }
+};
+
+JobClient::JobClient(dds::Participant& participant, JobClientOptions options)
+    : impl_(std::make_unique<Impl>(participant, options)) {}
+
+JobClient::~JobClient() = default;
+
+std::vector<std::string> JobClient::Orchestrators(std::chrono::milliseconds wait) {
+  impl_->client->WaitForReplicas(1, wait);
+  auto ready = impl_->client->ReadyReplicas();
+  std::sort(ready.begin(), ready.end());
+  return ready;
+}
+
+JobStatus JobClient::Submit(const std::string& bundle, int priority, std::string submission_id) {
+  if (submission_id.empty()) submission_id = RandomUuid();
+  auto orchestrators = Orchestrators(impl_->options.orchestrator_wait);
+  if (orchestrators.empty()) {
+    throw JobError("kUnavailable", "no hector-orchestrator answered in namespace '" +
+                                       impl_->participant.options().namespace_name + "' within " +
+                                       std::to_string(impl_->options.orchestrator_wait.count() / 1000) + " s");
+  }
+  // Start at a different orchestrator per submission, so submits spread.
+  const auto start = std::hash<std::string>{}(submission_id) % orchestrators.size();
+  std::rotate(orchestrators.begin(), orchestrators.begin() + static_cast<long>(start), orchestrators.end());
+  std::string refusals;
+  for (const auto& o : orchestrators) {
+    auto c = Command(v2::kJobSubmit);
+    c.submission_id(submission_id);
+    c.priority(priority);
+    c.bundle().assign(bundle.begin(), bundle.end());
+    dds::CallResult<v2::JobCommandReply> r;
+    try {
+      return FromWire(impl_->Call(std::move(c), o, &r).jobs().at(0));
+    } catch (const JobError& e) {
+      const bool busy = r.reply && r.reply->queue_full();
+      const bool stopping = r.status.code == StatusCode::kShuttingDown;
+      // A bad bundle is refused alike everywhere; a full or stopping one: try the next.
+      if (!busy && !stopping && r.reply) throw;
+      refusals += "\n  " + o + ": " + e.what();
+    }
+  }
+  throw JobError("kUnavailable", "no orchestrator took the job:" + refusals);
+}
+
+JobStatus JobClient::Status(const std::string& job) {
+  return FromWire(impl_->Call(Command(v2::kJobStatus, job), OrchestratorOf(job)).jobs().at(0));
+}
+
+std::vector<JobStatus> JobClient::List() {
+  std::vector<JobStatus> out;
+  for (const auto& o : Orchestrators(std::chrono::milliseconds(2000))) {
+    for (const auto& j : impl_->Call(Command(v2::kJobList), o).jobs()) out.push_back(FromWire(j));
+  }
+  return out;
+}
+
+JobStatus JobClient::Cancel(const std::string& job) {
+  return FromWire(impl_->Call(Command(v2::kJobCancel, job), OrchestratorOf(job)).jobs().at(0));
+}
+
+std::string JobClient::Result(const std::string& job) { return impl_->Fetch(job, v2::kPayloadResult, 0); }
+
+std::string JobClient::PointResult(const std::string& job, std::uint64_t index) {
+  return impl_->Fetch(job, v2::kPayloadPointResult, index);
+}
+
+std::string JobClient::Bundle(const std::string& job) { return impl_->Fetch(job, v2::kPayloadBundle, 0); }
+
+JobStatus JobClient::Watch(const std::string& job, const std::function<void(const JobEvent&)>& on_event,
+                           const std::function<bool()>& stop, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  auto& d = *impl_;
+  // The authoritative state first (it also names an unknown job at once).
+  JobStatus current = Status(job);
+  std::uint64_t seen;
+  {
+    std::lock_guard lock(d.mutex);
+    auto it = d.latest.find(job);
+    seen = it == d.latest.end() ? 0 : it->second.first;
+    // Point events of other jobs, or of this one from before the watch, are not replayed.
+    d.points.erase(std::remove_if(d.points.begin(), d.points.end(),
+                                  [&](const v2::JobPointEvent& e) { return e.job() != job; }),
+                   d.points.end());
+  }
+  JobEvent first;
+  first.status = current;
+  first.stage = current.state;
+  if (on_event) on_event(first);
+  auto last_event = std::chrono::steady_clock::now();
+  while (!current.terminal()) {
+    if (stop && stop()) return current;
+    if (std::chrono::steady_clock::now() > deadline) {
+      throw JobError("kTimeout", "job " + job + " is still " + current.state + " after " +
+                                     std::to_string(timeout.count() / 1000) + " s");
+    }
+    std::vector<JobEvent> events;
+    {
+      std::unique_lock lock(d.mutex);
+      d.cv.wait_for(lock, std::chrono::milliseconds(100), [&] {
+        auto it = d.latest.find(job);
+        return (it != d.latest.end() && it->second.first > seen) || !d.points.empty();
+      });
+      while (!d.points.empty()) {
+        auto e = std::move(d.points.front());
+        d.points.pop_front();
+        if (e.job() != job) continue;
+        JobEvent ev;
+        ev.status = current;
+        ev.point = true;
+        ev.point_index = e.index();
+        ev.point_label = e.label();
+        ev.point_status = e.status();
+        ev.point_fuel_burn_kg = e.fuel_burn_kg();
+        events.push_back(std::move(ev));
+      }
+      auto it = d.latest.find(job);
+      if (it != d.latest.end() && it->second.first > seen) {
+        seen = it->second.first;
+        JobEvent ev;
+        ev.status = FromWire(it->second.second.info());
+        ev.stage = it->second.second.stage();
+        ev.iteration = it->second.second.iteration();
+        current = ev.status;
+        events.push_back(std::move(ev));
+      }
+    }
+    if (!events.empty()) last_event = std::chrono::steady_clock::now();
+    for (const auto& e : events) {
+      if (on_event) on_event(e);
+    }
+    // Liveness check, not progress polling: after 5 s without any event (an orchestrator that
+    // restarted or a lost sample), ask once.
+    if (events.empty() && std::chrono::steady_clock::now() - last_event > std::chrono::seconds(5)) {
+      last_event = std::chrono::steady_clock::now();
+      try {
+        auto s = Status(job);
+        if (s.state != current.state || s.terminal()) {
+          current = s;
+          JobEvent ev;
+          ev.status = s;
+          ev.stage = s.state;
+          if (on_event) on_event(ev);
+        }
+      } catch (const JobError&) {
+        // The orchestrator is away (restarting): keep watching until the deadline.
+      }
+    }
+  }
+  return current;
+}
+
+}  // namespace hector::client
