@@ -6,6 +6,7 @@ add_library(hector_config STATIC
   src/checker.cpp
   src/validators.cpp
   src/study_validators.cpp
+  src/sweep.cpp
   src/mass_model.cpp)
 target_include_directories(hector_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hector_config PUBLIC hector_common hector_proto)

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "hector/config/document.hpp"
+#include "hector/config/sweep.hpp"
 #include "hector/proto/study.pb.h"
 
 namespace hector::mission {
@@ -67,7 +68,56 @@ LoadedPayloadRangeStudy ConvertPayloadRange(const std::string& path, config::Loa
   return out;
 }
 
+LoadedSweepStudy ConvertSweep(const std::string& path, config::LoadedDocument doc) {
+  LoadedSweepStudy out;
+  const bool ok = doc.ok();
+  out.diagnostics = std::move(doc.diagnostics);
+  const std::string want = doc::SweepStudy::descriptor()->full_name();
+  if (doc.message != nullptr && doc.type_name != want) {
+    out.diagnostics.push_back({config::Diagnostic::Severity::kError, {path, 1, 1}, "proto-message",
+                               "value " + doc.type_name + " violates: a " + want + " document"});
+    return out;
+  }
+  if (!ok) return out;
+  const auto& s = dynamic_cast<const doc::SweepStudy&>(*doc.message);
+  SweepStudyDefinition d;
+  d.name = s.header().name();
+  d.mission_path =
+      (std::filesystem::path(path).parent_path() / s.mission()).lexically_normal().string();
+  d.point_count = 1;
+  for (const auto& a : s.axes()) {
+    SweepAxisDefinition axis;
+    axis.name = a.name();
+    if (a.has_grid()) {
+      axis.values = config::ExpandSweepGrid(a.grid().min(), a.grid().step(), a.grid().max());
+    } else {
+      axis.values.assign(a.values().begin(), a.values().end());
+    }
+    d.point_count *= axis.values.size();
+    d.axes.push_back(std::move(axis));
+  }
+  d.concurrency = s.concurrency() > 0 ? s.concurrency() : 8;
+  out.study = std::move(d);
+  return out;
+}
+
 }  // namespace
+
+LoadedSweepStudy LoadSweepStudy(const std::string& path) { return ConvertSweep(path, config::LoadDocument(path)); }
+
+LoadedSweepStudy ParseSweepStudy(const std::string& path, const std::string& text) {
+  return ConvertSweep(path, config::ParseDocument(path, text));
+}
+
+std::vector<double> SweepPointValues(const SweepStudyDefinition& study, std::uint64_t index) {
+  std::vector<double> values(study.axes.size());
+  for (std::size_t k = study.axes.size(); k-- > 0;) {
+    const auto& v = study.axes[k].values;
+    values[k] = v[index % v.size()];
+    index /= v.size();
+  }
+  return values;
+}
 
 LoadedPayloadRangeStudy LoadPayloadRangeStudy(const std::string& path) {
   return ConvertPayloadRange(path, config::LoadDocument(path));

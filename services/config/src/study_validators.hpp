@@ -19,5 +19,9 @@ std::optional<doc::Aircraft> LoadReferencedAircraft(const std::string& aircraft,
 
 void ValidatePerformanceStudy(const google::protobuf::Message& message, Checker& c);
 void ValidatePayloadRangeStudy(const google::protobuf::Message& message, Checker& c);
+/// A sweep (hector.doc.SweepStudy): the base mission loads, every axis is known, given once,
+/// with values or a grid (not both), every value in its range and leaving a mission that
+/// validates, at most 10000 points.
+void ValidateSweepStudy(const google::protobuf::Message& message, Checker& c);
 
 }  // namespace hector::config

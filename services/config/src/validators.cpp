@@ -580,6 +580,8 @@ const std::map<std::string, DocumentType>& DocumentTypes() {
        {"performance-study", doc::PerformanceStudy::descriptor(), ValidatePerformanceStudy}},
       {doc::PayloadRangeStudy::descriptor()->full_name(),
        {"payload-range-study", doc::PayloadRangeStudy::descriptor(), ValidatePayloadRangeStudy}},
+      {doc::SweepStudy::descriptor()->full_name(),
+       {"sweep-study", doc::SweepStudy::descriptor(), ValidateSweepStudy}},
   };
   return kTypes;
 }

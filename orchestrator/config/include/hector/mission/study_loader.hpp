@@ -3,6 +3,7 @@
 // of hector_config (every violation reported with file:line:column). One loader per study kind;
 // `hector performance` builds the same document from its flags, so flags and files share it.
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -58,6 +59,35 @@ struct LoadedPayloadRangeStudy {
 /// document.
 LoadedPayloadRangeStudy LoadPayloadRangeStudy(const std::string& path);
 LoadedPayloadRangeStudy ParsePayloadRangeStudy(const std::string& path, const std::string& text);
+
+/// One axis of a sweep, its values expanded (a grid as config::ExpandSweepGrid).
+struct SweepAxisDefinition {
+  std::string name;  // an axis name of config::SweepAxisRules()
+  std::vector<double> values;
+};
+
+/// A hector.doc.SweepStudy, defaults applied.
+struct SweepStudyDefinition {
+  std::string name;          // header.name
+  std::string mission_path;  // resolved relative to the study document
+  std::vector<SweepAxisDefinition> axes;
+  int concurrency = 8;
+  /// The product of the axes' value counts (<= 10000).
+  std::uint64_t point_count = 0;
+};
+
+struct LoadedSweepStudy {
+  std::optional<SweepStudyDefinition> study;  // set when the document has no errors
+  config::Diagnostics diagnostics;
+};
+
+/// Loads, validates and converts a sweep-study document. Never throws for a bad document.
+LoadedSweepStudy LoadSweepStudy(const std::string& path);
+LoadedSweepStudy ParseSweepStudy(const std::string& path, const std::string& text);
+
+/// The axis values of point `index` of `study` (cartesian product in axis order, the last axis
+/// fastest), one per axis.
+std::vector<double> SweepPointValues(const SweepStudyDefinition& study, std::uint64_t index);
 
 /// min, min + step, ... up to max inclusive (within 1e-9 relative), each computed as
 /// min + i step (no accumulated rounding). Empty unless 0 < min <= max and step > 0.
