@@ -48,4 +48,12 @@ BundledModels LoadAircraftAndEngine(const doc::MissionBundle& bundle);
 /// model's).
 mission::AircraftLimits AircraftLimitsOf(const BundledModels& models, double operating_mass_kg);
 
+/// The mission part of LoadJob: parses `mission_text` (named `mission_name`) into job.mission and
+/// job.profile and sets job.options from the run options, the mission's reserve policy and mass
+/// model and the aircraft limits of `models`, evaluating `calibrations`. The caller holds the
+/// document overlay of the bundled aircraft. A sweep point uses it on its own mission text.
+void LoadJobMission(const std::string& mission_name, const std::string& mission_text,
+                    const doc::RunOptions& run_options, const BundledModels& models,
+                    const std::vector<std::string>& calibrations, LoadedJob& job);
+
 }  // namespace hector::job::detail

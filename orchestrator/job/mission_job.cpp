@@ -85,16 +85,57 @@ doc::MissionBundle BuildBundle(const std::string& mission_path, const RunSetting
   return bundle;
 }
 
+namespace detail {
+
+void LoadJobMission(const std::string& mission_name, const std::string& mission_text,
+                    const doc::RunOptions& run_options, const BundledModels& models,
+                    const std::vector<std::string>& calibrations, LoadedJob& job) {
+  auto mission = mission::ParseMission(mission_name, mission_text);
+  if (!mission.mission) Fail("mission " + mission_name + " does not load", mission.diagnostics);
+  job.mission = *mission.mission;
+  job.profile = mission::SegmentMission(job.mission);
+
+  auto& o = job.options;
+  o = mission::MissionRunOptions{};
+  o.schedule = mission::ParseSchedule(run_options.schedule().empty() ? "sequential" : run_options.schedule());
+  if (run_options.tolerance() > 0.0) o.tolerance = run_options.tolerance();
+  if (run_options.max_iterations() > 0) o.max_iterations = run_options.max_iterations();
+  o.isa_deviation_K = job.mission.isa_deviation_K;
+  o.calibrations = calibrations;
+  {
+    // Reserve policy (mission.proto ReservePolicy; the mission struct does not carry it).
+    auto mdoc = config::ParseDocument(mission_name, mission_text);
+    if (const auto* m = dynamic_cast<const doc::Mission*>(mdoc.message.get())) {
+      const auto& r = m->reserve();
+      using R = mission::ReservePolicy::Kind;
+      switch (r.policy_case()) {
+        case doc::ReservePolicy::kFixedKg: o.reserve = {R::kFixed, r.fixed_kg()}; break;
+        case doc::ReservePolicy::kTimeS: o.reserve = {R::kTime, r.time_s()}; break;
+        case doc::ReservePolicy::kFraction: o.reserve = {R::kFraction, r.fraction()}; break;
+        case doc::ReservePolicy::POLICY_NOT_SET: break;
+      }
+    }
+  }
+  double operating_mass_kg = models.aircraft->operating_mass_kg;
+  if (!job.mission.mass_model.empty()) {
+    // The mission's mass model (mission.proto `mass_model`; the validator has checked the name).
+    const auto ow = config::MassModelOperatingMass_kg(*models.aircraft_document, job.mission.mass_model);
+    if (!ow) {
+      throw std::runtime_error(mission_name + ": field mass_model violates: a mass model "
+                               "of the aircraft's mass block (\"" + job.mission.mass_model + "\")");
+    }
+    operating_mass_kg = *ow;
+  }
+  o.aircraft = AircraftLimitsOf(models, operating_mass_kg);
+}
+
+}  // namespace detail
+
 LoadedJob LoadJob(const doc::MissionBundle& bundle) {
   LoadedJob job;
   // The mission's aircraft reference resolves to the bundled text, never to a local file.
   config::ScopedDocumentOverlay overlay(
       std::map<std::string, std::string>{{bundle.aircraft().name(), bundle.aircraft().text()}});
-  auto mission = mission::ParseMission(bundle.mission_name(), bundle.mission_text());
-  if (!mission.mission) Fail("mission " + bundle.mission_name() + " does not load", mission.diagnostics);
-  job.mission = *mission.mission;
-  job.profile = mission::SegmentMission(job.mission);
-
   const auto models = detail::LoadAircraftAndEngine(bundle);
   job.aircraft = models.aircraft;
   job.aircraft_ref = models.aircraft_ref;
@@ -116,39 +157,8 @@ LoadedJob LoadJob(const doc::MissionBundle& bundle) {
     job.documents.push_back({"combustor", c.name(), c.text()});
     calibrations.push_back(label);
   }
-
-  auto& o = job.options;
-  o.schedule = mission::ParseSchedule(bundle.options().schedule().empty() ? "sequential"
-                                                                          : bundle.options().schedule());
-  if (bundle.options().tolerance() > 0.0) o.tolerance = bundle.options().tolerance();
-  if (bundle.options().max_iterations() > 0) o.max_iterations = bundle.options().max_iterations();
-  o.isa_deviation_K = job.mission.isa_deviation_K;
-  o.calibrations = calibrations;
-  {
-    // Reserve policy (mission.proto ReservePolicy; the mission struct does not carry it).
-    auto mdoc = config::ParseDocument(bundle.mission_name(), bundle.mission_text());
-    if (const auto* m = dynamic_cast<const doc::Mission*>(mdoc.message.get())) {
-      const auto& r = m->reserve();
-      using R = mission::ReservePolicy::Kind;
-      switch (r.policy_case()) {
-        case doc::ReservePolicy::kFixedKg: o.reserve = {R::kFixed, r.fixed_kg()}; break;
-        case doc::ReservePolicy::kTimeS: o.reserve = {R::kTime, r.time_s()}; break;
-        case doc::ReservePolicy::kFraction: o.reserve = {R::kFraction, r.fraction()}; break;
-        case doc::ReservePolicy::POLICY_NOT_SET: break;
-      }
-    }
-  }
-  double operating_mass_kg = job.aircraft->operating_mass_kg;
-  if (!job.mission.mass_model.empty()) {
-    // The mission's mass model (mission.proto `mass_model`; the validator has checked the name).
-    const auto ow = config::MassModelOperatingMass_kg(*models.aircraft_document, job.mission.mass_model);
-    if (!ow) {
-      throw std::runtime_error(bundle.mission_name() + ": field mass_model violates: a mass model "
-                               "of the aircraft's mass block (\"" + job.mission.mass_model + "\")");
-    }
-    operating_mass_kg = *ow;
-  }
-  o.aircraft = detail::AircraftLimitsOf(models, operating_mass_kg);
+  detail::LoadJobMission(bundle.mission_name(), bundle.mission_text(), bundle.options(), models,
+                         calibrations, job);
   return job;
 }
 
@@ -180,21 +190,27 @@ std::unique_ptr<ports::InProcessEnginePort> MakeInProcessEnginePort(
       });
 }
 
-InProcessPorts MakeInProcessPorts(const LoadedJob& job) {
-  InProcessPorts p;
-  p.trim = MakeInProcessTrimPort(job.aircraft, job.aircraft_ref);
-  p.engine = MakeInProcessEnginePort(job.engine, job.engine_ref);
+std::unique_ptr<ports::InProcessEmissionsPort> MakeInProcessEmissionsPort(
+    const std::map<std::string, std::shared_ptr<const emissions::CombustorModel>>& combustors,
+    const std::map<std::string, v1::ModelRef>& refs) {
   std::map<std::string, ports::CombustorBinding> bindings;
-  for (const auto& [label, model] : job.combustors) {
+  for (const auto& [label, model] : combustors) {
     auto m = model;
-    bindings[label] = {job.combustor_refs.at(label),
+    bindings[label] = {refs.at(label),
                        [m](const v1::EmissionsRequest& rq, v1::EmissionsReply& rp) {
                          auto s = emissions::SolveEmissionsBatch(*m, rq, rp);
                          rp.status(dds::ToWire(s));
                          return s;
                        }};
   }
-  p.emissions = std::make_unique<ports::InProcessEmissionsPort>(std::move(bindings));
+  return std::make_unique<ports::InProcessEmissionsPort>(std::move(bindings));
+}
+
+InProcessPorts MakeInProcessPorts(const LoadedJob& job) {
+  InProcessPorts p;
+  p.trim = MakeInProcessTrimPort(job.aircraft, job.aircraft_ref);
+  p.engine = MakeInProcessEnginePort(job.engine, job.engine_ref);
+  p.emissions = MakeInProcessEmissionsPort(job.combustors, job.combustor_refs);
   return p;
 }
 

@@ -71,6 +71,12 @@ std::unique_ptr<ports::InProcessTrimPort> MakeInProcessTrimPort(
 std::unique_ptr<ports::InProcessEnginePort> MakeInProcessEnginePort(
     std::shared_ptr<const engine::EngineModel> engine, v1::ModelRef ref);
 
+/// An in-process emissions port on combustor models by calibration label (what
+/// MakeInProcessPorts builds; also for studies that run missions, e.g. a sweep).
+std::unique_ptr<ports::InProcessEmissionsPort> MakeInProcessEmissionsPort(
+    const std::map<std::string, std::shared_ptr<const emissions::CombustorModel>>& combustors,
+    const std::map<std::string, v1::ModelRef>& refs);
+
 /// One line of progress ("flight iteration 2 segment 120/352 residual 1.6e-03"): the CLI's
 /// progress line and the orchestrator's status message.
 std::string DescribeProgress(const mission::MissionProgress& progress);

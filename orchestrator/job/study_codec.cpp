@@ -1,6 +1,7 @@
 // StudyResult <-> hector.doc.StudyResultMsg (idl/hector/proto/result.proto), field by field: every
 // field of PerformanceStudy and the structs it holds (performance.hpp), and of PayloadRange and its
-// points (payload_range.hpp; a point's mission as its mission document text). Keep in step with the
+// points (payload_range.hpp; a point's mission as its mission document text), and of SweepResult
+// and its points (study_job.hpp). Keep in step with the
 // structs: the round-trip test (tests/run/study_codec_test.cpp) fills every field with a distinct
 // value and compares the bits.
 #include "hector/proto/result.pb.h"
@@ -173,6 +174,30 @@ void ToMsg(const mission::PayloadRange& v, const std::vector<std::string>& docum
   m->set_engine_points(v.engine_points);
 }
 
+void ToMsg(const SweepResult& v, doc::SweepMsg* m) {
+  m->set_mission(v.mission);
+  for (const auto& a : v.axes) m->add_axes(a);
+  for (const auto& p : v.points) {
+    auto* q = m->add_points();
+    q->set_index(p.index);
+    Set(q->mutable_values(), p.values);
+    q->set_status(p.status);
+    q->set_reason(p.reason);
+    q->set_iterations(p.iterations);
+    q->set_fuel_burn_kg(p.fuel_burn_kg);
+    q->set_takeoff_fuel_kg(p.takeoff_fuel_kg);
+    q->set_reserve_kg(p.reserve_kg);
+    q->set_takeoff_mass_kg(p.takeoff_mass_kg);
+    q->set_time_s(p.time_s);
+    q->set_range_km(p.range_km);
+    q->set_co2_kg(p.co2_kg);
+    q->set_h2o_kg(p.h2o_kg);
+    for (const auto& [k, x] : p.nox_kg) (*q->mutable_nox_kg())[k] = x;
+    q->set_p_mean_hp(p.p_mean_hp);
+    q->set_wf_mean_kg_per_s(p.wf_mean_kg_per_s);
+  }
+}
+
 // ---- from the message
 void FromMsg(const doc::PerformanceStudyRequestMsg& m, mission::PerformanceStudyRequest* v) {
   v->gross_masses_kg = Vec(m.gross_masses_kg());
@@ -325,6 +350,30 @@ void FromMsg(const doc::PayloadRangeMsg& m, mission::PayloadRange* v,
   v->engine_points = m.engine_points();
 }
 
+void FromMsg(const doc::SweepMsg& m, SweepResult* v) {
+  v->mission = m.mission();
+  v->axes.assign(m.axes().begin(), m.axes().end());
+  for (const auto& q : m.points()) {
+    auto& p = v->points.emplace_back();
+    p.index = q.index();
+    p.values = Vec(q.values());
+    p.status = q.status();
+    p.reason = q.reason();
+    p.iterations = q.iterations();
+    p.fuel_burn_kg = q.fuel_burn_kg();
+    p.takeoff_fuel_kg = q.takeoff_fuel_kg();
+    p.reserve_kg = q.reserve_kg();
+    p.takeoff_mass_kg = q.takeoff_mass_kg();
+    p.time_s = q.time_s();
+    p.range_km = q.range_km();
+    p.co2_kg = q.co2_kg();
+    p.h2o_kg = q.h2o_kg();
+    p.nox_kg = {q.nox_kg().begin(), q.nox_kg().end()};
+    p.p_mean_hp = q.p_mean_hp();
+    p.wf_mean_kg_per_s = q.wf_mean_kg_per_s();
+  }
+}
+
 }  // namespace
 
 std::string SerializeStudyResult(const StudyResult& result) {
@@ -336,6 +385,7 @@ std::string SerializeStudyResult(const StudyResult& result) {
   if (result.payload_range) {
     ToMsg(*result.payload_range, result.mission_documents, m.mutable_payload_range());
   }
+  if (result.sweep) ToMsg(*result.sweep, m.mutable_sweep());
   std::string out;
   if (!m.SerializeToString(&out)) throw std::runtime_error("the study result does not serialize");
   return out;
@@ -357,6 +407,9 @@ StudyResult ParseStudyResult(const std::string& bytes) {
       break;
     case doc::StudyResultMsg::kPayloadRange:
       FromMsg(m.payload_range(), &r.payload_range.emplace(), &r.mission_documents);
+      break;
+    case doc::StudyResultMsg::kSweep:
+      FromMsg(m.sweep(), &r.sweep.emplace());
       break;
     case doc::StudyResultMsg::STUDY_NOT_SET:
       throw std::runtime_error("the study result of kind '" + r.kind + "' carries no study");

@@ -18,6 +18,7 @@
 #include "hector/mission/study_loader.hpp"
 #include "hector/proto/aircraft.pb.h"
 #include "hector/trim/aircraft_loader.hpp"
+#include "sweep_study.hpp"
 
 namespace hector::job {
 
@@ -59,7 +60,8 @@ void LoadPerformance(const std::string& name, const std::string& text, const det
 }
 
 void RunPerformance(const LoadedStudy& study, const mission::MissionPorts& ports,
-                    const StudyProgressFn& progress, StudyResult& result) {
+                    const StudyProgressFn& progress, const std::atomic<bool>* /*cancel*/,
+                    StudyCheckpoint* /*checkpoint*/, StudyResult& result) {
   result.performance =
       mission::RunPerformanceStudy(*ports.trim, *ports.engine, study.performance, progress);
 }
@@ -131,7 +133,8 @@ std::string PointMissionDocument(const mission::PayloadRangePoint& p, const std:
 }
 
 void RunPayloadRangeKind(const LoadedStudy& study, const mission::MissionPorts& ports,
-                         const StudyProgressFn& progress, StudyResult& result) {
+                         const StudyProgressFn& progress, const std::atomic<bool>* /*cancel*/,
+                         StudyCheckpoint* /*checkpoint*/, StudyResult& result) {
   auto on_point = [&progress](const mission::PayloadRangeProgress& p) {
     if (p.point_done && progress) progress(p.point, p.point_count);
   };
@@ -143,25 +146,41 @@ void RunPayloadRangeKind(const LoadedStudy& study, const mission::MissionPorts& 
   }
 }
 
+// -------------------------------------------------------------------------------- sweep study
+void LoadSweepKind(const std::string& /*name*/, const std::string& /*text*/,
+                   const detail::BundledModels& /*models*/, LoadedStudy& /*study*/) {
+  // Loaded by detail::LoadSweep from the whole bundle (its mission and combustors): StudyKind::
+  // load_bundle.
+}
+
 /// The study kinds: header kind, document type, whether the emissions model is needed, the
-/// aircraft the document names (validating it), its loader and its run.
+/// aircraft the document names (validating it), the base mission it names (nullptr: the kind
+/// bundles no mission), its loader and its run.
 struct StudyKind {
   const char* kind;
   const char* document_type;
   bool needs_emissions;
   std::string (*aircraft_of)(const std::string& name, const std::string& text);
+  std::string (*mission_of)(const std::string& name, const std::string& text);
   void (*load)(const std::string& name, const std::string& text, const detail::BundledModels& models,
                LoadedStudy& study);
+  /// Kinds that load from the whole bundle (a sweep: its mission and combustors); nullptr: load.
+  void (*load_bundle)(const doc::MissionBundle& bundle, const detail::BundledModels& models,
+                      LoadedStudy& study);
   void (*run)(const LoadedStudy& study, const mission::MissionPorts& ports,
-              const StudyProgressFn& progress, StudyResult& result);
+              const StudyProgressFn& progress, const std::atomic<bool>* cancel,
+              StudyCheckpoint* checkpoint, StudyResult& result);
 };
 
 const std::vector<StudyKind>& StudyKinds() {
   static const std::vector<StudyKind> kKinds = {
-      {kPerformanceStudyKind, "hector.doc.PerformanceStudy", false, PerformanceAircraft,
-       LoadPerformance, RunPerformance},
-      {kPayloadRangeStudyKind, "hector.doc.PayloadRangeStudy", false, PayloadRangeAircraft,
-       LoadPayloadRange, RunPayloadRangeKind},
+      {kPerformanceStudyKind, "hector.doc.PerformanceStudy", false, PerformanceAircraft, nullptr,
+       LoadPerformance, nullptr, RunPerformance},
+      {kPayloadRangeStudyKind, "hector.doc.PayloadRangeStudy", false, PayloadRangeAircraft, nullptr,
+       LoadPayloadRange, nullptr, RunPayloadRangeKind},
+      // Mission totals include NOx: the points run the emissions model.
+      {kSweepStudyKind, "hector.doc.SweepStudy", true, detail::SweepAircraftOf, detail::SweepMissionOf,
+       LoadSweepKind, detail::LoadSweep, detail::RunSweep},
   };
   return kKinds;
 }
@@ -231,34 +250,49 @@ class CancellableEnginePort final : public mission::EnginePort {
 }  // namespace
 
 doc::MissionBundle BuildStudyBundle(const std::string& study_name, const std::string& study_text,
-                                    const std::string& run_id) {
+                                    const RunSettings& settings) {
   const auto& kind = KindOfType(study_name, config::ProtoMessageLine(study_text));
-  const std::string aircraft_path = kind.aircraft_of(study_name, study_text);
   doc::MissionBundle bundle;
+  if (kind.mission_of != nullptr) {
+    // The base mission, bundled exactly as `hector run` bundles it.
+    bundle = BuildBundle(kind.mission_of(study_name, study_text), settings);
+  } else {
+    const std::string aircraft_path = kind.aircraft_of(study_name, study_text);
+    auto aircraft_doc = config::LoadDocument(aircraft_path);
+    if (!aircraft_doc.ok()) Fail("aircraft " + aircraft_path + " does not load", aircraft_doc.diagnostics);
+    const auto* aircraft = dynamic_cast<const doc::Aircraft*>(aircraft_doc.message.get());
+    if (aircraft == nullptr || aircraft->powerplant().engine().empty()) {
+      throw std::runtime_error(aircraft_path + ": field powerplant.engine violates: a study needs the "
+                                               "aircraft's engine document");
+    }
+    detail::BundleAircraftAndEngine(aircraft_path, *aircraft, bundle);
+    if (kind.needs_emissions) {
+      throw std::logic_error("study kind " + std::string(kind.kind) +
+                             ": bundling the combustors without a mission is not built");
+    }
+    bundle.mutable_options()->set_run_id(settings.run_id);
+  }
   auto* s = bundle.mutable_study();
   s->set_kind(kind.kind);
   s->set_name(study_name);
   s->set_text(study_text);
   s->set_sha256(Sha256Hex(study_text));
-
-  auto aircraft_doc = config::LoadDocument(aircraft_path);
-  if (!aircraft_doc.ok()) Fail("aircraft " + aircraft_path + " does not load", aircraft_doc.diagnostics);
-  const auto* aircraft = dynamic_cast<const doc::Aircraft*>(aircraft_doc.message.get());
-  if (aircraft == nullptr || aircraft->powerplant().engine().empty()) {
-    throw std::runtime_error(aircraft_path + ": field powerplant.engine violates: a study needs the "
-                                             "aircraft's engine document");
-  }
-  detail::BundleAircraftAndEngine(aircraft_path, *aircraft, bundle);
-  if (kind.needs_emissions) {
-    throw std::logic_error("study kind " + std::string(kind.kind) +
-                           ": bundling the combustors is not built (no study kind needs them yet)");
-  }
-  bundle.mutable_options()->set_run_id(run_id);
   return bundle;
+}
+
+doc::MissionBundle BuildStudyBundle(const std::string& study_name, const std::string& study_text,
+                                    const std::string& run_id) {
+  RunSettings settings;
+  settings.run_id = run_id;
+  return BuildStudyBundle(study_name, study_text, settings);
 }
 
 doc::MissionBundle BuildStudyBundleFromFile(const std::string& path, const std::string& run_id) {
   return BuildStudyBundle(path, ReadFile(path), run_id);
+}
+
+doc::MissionBundle BuildStudyBundleFromFile(const std::string& path, const RunSettings& settings) {
+  return BuildStudyBundle(path, ReadFile(path), settings);
 }
 
 bool IsStudyBundle(const doc::MissionBundle& bundle) { return bundle.has_study(); }
@@ -270,9 +304,11 @@ LoadedStudy LoadStudy(const doc::MissionBundle& bundle) {
   study.kind = kind.kind;
   study.needs_emissions = kind.needs_emissions;
   CheckHash(bundle.study());
-  // The study's aircraft reference resolves to the bundled text, never to a local file.
-  config::ScopedDocumentOverlay overlay(
-      std::map<std::string, std::string>{{bundle.aircraft().name(), bundle.aircraft().text()}});
+  // The study's aircraft (and a sweep's mission) reference resolves to the bundled text, never
+  // to a local file.
+  std::map<std::string, std::string> texts{{bundle.aircraft().name(), bundle.aircraft().text()}};
+  if (kind.mission_of != nullptr) texts[bundle.mission_name()] = bundle.mission_text();
+  config::ScopedDocumentOverlay overlay(std::move(texts));
   const std::string aircraft_path = kind.aircraft_of(bundle.study().name(), bundle.study().text());
   if (aircraft_path != bundle.aircraft().name()) {
     throw std::runtime_error("study " + bundle.study().name() + " names the aircraft " + aircraft_path +
@@ -284,12 +320,17 @@ LoadedStudy LoadStudy(const doc::MissionBundle& bundle) {
   study.engine = models.engine;
   study.engine_ref = models.engine_ref;
   study.documents = models.documents;
-  kind.load(bundle.study().name(), bundle.study().text(), models, study);
+  if (kind.load_bundle != nullptr) {
+    kind.load_bundle(bundle, models, study);
+  } else {
+    kind.load(bundle.study().name(), bundle.study().text(), models, study);
+  }
   return study;
 }
 
 StudyResult RunStudy(const LoadedStudy& study, const mission::MissionPorts& ports,
-                     const StudyProgressFn& progress, const std::atomic<bool>* cancel) {
+                     const StudyProgressFn& progress, const std::atomic<bool>* cancel,
+                     StudyCheckpoint* checkpoint) {
   const auto& kind = KindNamed(study.kind);
   if (ports.trim == nullptr || ports.engine == nullptr || (kind.needs_emissions && ports.emissions == nullptr)) {
     throw std::logic_error("RunStudy: a port the study needs is missing");
@@ -300,7 +341,7 @@ StudyResult RunStudy(const LoadedStudy& study, const mission::MissionPorts& port
   const auto started = std::chrono::steady_clock::now();
   CancellableTrimPort trim(*ports.trim, cancel);
   CancellableEnginePort engine(*ports.engine, cancel);
-  kind.run(study, {&trim, &engine, ports.emissions}, progress, result);
+  kind.run(study, {&trim, &engine, ports.emissions}, progress, cancel, checkpoint, result);
   // A study whose model outcomes are kept as results (payload-range points) still stops here.
   if (cancel != nullptr && cancel->load()) throw std::runtime_error("cancelled");
   auto& p = result.provenance;
@@ -311,6 +352,9 @@ StudyResult RunStudy(const LoadedStudy& study, const mission::MissionPorts& port
   p.strings["study_kind"] = study.kind;
   p.models["aircraft"] = study.aircraft_ref.name() + " sha256:" + study.aircraft_ref.sha256();
   p.models["engine"] = study.engine_ref.name() + " sha256:" + study.engine_ref.sha256();
+  for (const auto& [label, ref] : study.combustor_refs) {
+    p.models["combustor." + label] = ref.name() + " sha256:" + ref.sha256();
+  }
   p.trim_counters = ports.trim->counters();
   p.engine_counters = ports.engine->counters();
   if (ports.emissions != nullptr) p.emissions_counters = ports.emissions->counters();

@@ -9,10 +9,14 @@
 // model, and its run function; its result is one member of hector.doc.StudyResultMsg. Kinds:
 // performance-study (mission::RunPerformanceStudy) and payload-range-study
 // (mission::RunPayloadRange, its points in flight together, each point's mission returned as a
-// mission document).
+// mission document) and sweep-study (sweep_study.cpp: the base mission at every point of the
+// axes' cartesian product, each point a mission run by mission::RunMission with the bundle's
+// run options, points in flight together; a StudyCheckpoint stores and restores the points'
+// full mission results).
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -29,17 +33,28 @@ namespace hector::job {
 
 inline constexpr const char* kPerformanceStudyKind = "performance-study";
 inline constexpr const char* kPayloadRangeStudyKind = "payload-range-study";
+inline constexpr const char* kSweepStudyKind = "sweep-study";
 
 /// The study document `study_text` (named `study_name`: its path, or "<flags>" when built in
 /// memory; the base of its relative aircraft path) with the aircraft and the aircraft's resolved
 /// engine document. Throws std::runtime_error with every diagnostic (file:line:col).
 doc::MissionBundle BuildStudyBundle(const std::string& study_name, const std::string& study_text,
                                     const std::string& run_id);
+/// The same with the run options of the missions a study runs (a sweep's points: schedule,
+/// tolerance, maximum iterations, as `hector run` takes them; the other kinds ignore them). A
+/// sweep bundles its base mission exactly as BuildBundle does (mission text, aircraft, engine,
+/// combustors) plus the study.
+doc::MissionBundle BuildStudyBundle(const std::string& study_name, const std::string& study_text,
+                                    const RunSettings& settings);
 /// The same from a file.
 doc::MissionBundle BuildStudyBundleFromFile(const std::string& path, const std::string& run_id);
+doc::MissionBundle BuildStudyBundleFromFile(const std::string& path, const RunSettings& settings);
 
 /// True when the bundle carries a study (not a mission).
 bool IsStudyBundle(const doc::MissionBundle& bundle);
+
+/// What a sweep needs to build and run its points (sweep_study.cpp).
+struct SweepPlan;
 
 /// A study bundle parsed into models.
 struct LoadedStudy {
@@ -53,6 +68,11 @@ struct LoadedStudy {
   bool needs_emissions = false;
   mission::PerformanceStudyRequest performance;  // kind performance-study
   mission::PayloadRangeRequest payload_range;    // kind payload-range-study
+  /// Kind sweep-study: the base mission, its axes and run options, the bundled models.
+  std::shared_ptr<const SweepPlan> sweep;
+  /// The bundled combustors by calibration label (studies that need emissions: a sweep).
+  std::map<std::string, std::shared_ptr<const emissions::CombustorModel>> combustors;
+  std::map<std::string, v1::ModelRef> combustor_refs;
   /// Tasks of the study (progress total).
   int task_count = 0;
 };
@@ -61,6 +81,59 @@ struct LoadedStudy {
 /// reference resolves to the bundled text, never to a local file). Throws std::runtime_error
 /// naming the document and its diagnostics, or the unknown study kind.
 LoadedStudy LoadStudy(const doc::MissionBundle& bundle);
+
+/// One point of a sweep: its axis values and its mission's totals (the names of `hector run
+/// --json`). The point's full mission result is not here (StudyCheckpoint::Completed gets it).
+struct SweepPointResult {
+  std::uint64_t index = 0;
+  std::vector<double> values;  // one per axis, in axis order
+  std::string status;          // mission::MissionStatusName: converged | not_converged | ...
+  std::string reason;          // the mission's message when it did not converge, else ""
+  int iterations = 0;
+  double fuel_burn_kg = 0.0;
+  double takeoff_fuel_kg = 0.0;
+  double reserve_kg = 0.0;
+  double takeoff_mass_kg = 0.0;
+  double time_s = 0.0;
+  double range_km = 0.0;
+  double co2_kg = 0.0;
+  double h2o_kg = 0.0;
+  std::map<std::string, double> nox_kg;  // per calibration data set
+  double p_mean_hp = 0.0;
+  double wf_mean_kg_per_s = 0.0;
+};
+
+/// The result table of a sweep: one row per point, by index.
+struct SweepResult {
+  std::string mission;            // the base mission's name
+  std::vector<std::string> axes;  // axis names, in axis order
+  std::vector<SweepPointResult> points;
+};
+
+/// "payload_kg=300 isa_dev_K=10": a point's label (shortest round-trip values).
+std::string SweepPointLabel(const std::vector<std::string>& axes, const std::vector<double>& values);
+
+/// A point of a study as it completes (a sweep's points).
+struct StudyPoint {
+  std::uint64_t index = 0;
+  std::string label;         // "payload_kg=300 isa_dev_K=10"
+  std::string status;        // mission::MissionStatusName of the point's mission
+  double fuel_burn_kg = 0.0;
+  std::string result;        // job::SerializeResult of the point's mission
+};
+
+/// Where a study keeps its points' full results, so an interrupted run resumes from its last
+/// completed point (the orchestrator's store) and every point's mission result is retrievable.
+class StudyCheckpoint {
+ public:
+  virtual ~StudyCheckpoint() = default;
+  /// The stored result bytes of point `index` from an earlier interrupted run (nullopt: compute
+  /// it). Called from the study's threads.
+  virtual std::optional<std::string> Stored(std::uint64_t index) = 0;
+  /// A point completed (called from the study's threads; serialize inside if needed). Not called
+  /// for points restored by Stored() nor for points stopped by a cancel.
+  virtual void Completed(const StudyPoint& point) = 0;
+};
 
 /// The result of a study of any kind: exactly one member is set, as `kind` says.
 struct StudyResult {
@@ -73,6 +146,8 @@ struct StudyResult {
   /// One mission document per payload-range point (empty: the point built no mission), its
   /// `aircraft` field the bundled aircraft path (mission_document rebased by the writer).
   std::vector<std::string> mission_documents;
+  /// Kind sweep-study.
+  std::optional<SweepResult> sweep;
   mission::Provenance provenance;
 };
 
@@ -81,10 +156,14 @@ using StudyProgressFn = std::function<void(int done, int total)>;
 
 /// Runs the study against the ports (thread-safe ports; emissions may be null unless
 /// needs_emissions) and fills the model provenance. When `*cancel` turns true, every later
-/// request fails and the run throws "cancelled" once the tasks in flight have stopped.
+/// request fails, no new point starts, and the run throws "cancelled" once the tasks in flight
+/// have stopped. `checkpoint` (kinds with points: a sweep) is asked for each point's stored
+/// result before the point runs (a stored one is used as the point's result, bit-identical) and
+/// told of each newly computed point; null: every point is computed and nothing is kept.
 StudyResult RunStudy(const LoadedStudy& study, const mission::MissionPorts& ports,
                      const StudyProgressFn& progress = {},
-                     const std::atomic<bool>* cancel = nullptr);
+                     const std::atomic<bool>* cancel = nullptr,
+                     StudyCheckpoint* checkpoint = nullptr);
 
 /// "performance-study bo105-chart tasks 3/12 points 450 elapsed 4.1 s ETA 12 s": the CLI's
 /// progress line and the orchestrator's status message (ETA from the mean time per task).
