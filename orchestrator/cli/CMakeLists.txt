@@ -7,7 +7,7 @@ target_link_libraries(hector PRIVATE hector_config hector_mission_config hector_
 target_sources(hector PRIVATE engine_command.cpp)
 target_link_libraries(hector PRIVATE hector_engine_node hector_engine_config)
 target_sources(hector PRIVATE run_command.cpp orchestrator_session.cpp study_session.cpp service_launcher.cpp trim_calibrate_command.cpp performance_command.cpp
-  payload_range_command.cpp)
+  payload_range_command.cpp sweep_command.cpp)
 target_link_libraries(hector PRIVATE hector_mission_job hector_mission_report)
 hector_target_warnings(hector)
 install(TARGETS hector RUNTIME DESTINATION bin)

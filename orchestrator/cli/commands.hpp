@@ -25,6 +25,8 @@ void AddNodeCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<
 void AddRunCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
 void AddPerformanceCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
 void AddPayloadRangeCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
+/// `hector sweep FILE`: a sweep study (issue 15 item 1).
+void AddSweepCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
 void AddTopicCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
 
 }  // namespace hector::cli

@@ -27,6 +27,7 @@ int Main(int argc, char** argv) {
   cli::AddRunCommand(app, flags, run);
   cli::AddPerformanceCommand(app, flags, run);
   cli::AddPayloadRangeCommand(app, flags, run);
+  cli::AddSweepCommand(app, flags, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -2,6 +2,9 @@
 
 #include <chrono>
 #include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include "orchestrator_session.hpp"
 
@@ -23,7 +26,12 @@ job::StudyResult RunStudyWhereAsked(const doc::MissionBundle& bundle, const job:
     if (o.in_process) {
       auto trim = job::MakeInProcessTrimPort(loaded.aircraft, loaded.aircraft_ref);
       auto engine = job::MakeInProcessEnginePort(loaded.engine, loaded.engine_ref);
-      result = job::RunStudy(loaded, {trim.get(), engine.get(), nullptr}, [&](int done, int total) {
+      // The combustors of a study that runs the emissions model (a sweep's missions).
+      std::unique_ptr<ports::InProcessEmissionsPort> emissions;
+      if (loaded.needs_emissions) {
+        emissions = job::MakeInProcessEmissionsPort(loaded.combustors, loaded.combustor_refs);
+      }
+      result = job::RunStudy(loaded, {trim.get(), engine.get(), emissions.get()}, [&](int done, int total) {
         progress(job::DescribeStudyProgress(loaded, done, total, trim->counters().points, elapsed()));
       });
       result.provenance.strings["services"] = "in-process";
@@ -32,9 +40,14 @@ job::StudyResult RunStudyWhereAsked(const doc::MissionBundle& bundle, const job:
           {"trim", "in-process", trim->counters().requests, trim->counters().points});
       result.provenance.services.push_back(
           {"engine", "in-process", engine->counters().requests, engine->counters().points});
+      if (emissions) {
+        result.provenance.services.push_back(
+            {"emissions", "in-process", emissions->counters().requests, emissions->counters().points});
+      }
     } else {
-      auto session = OpenServices(o.services, o.replicas, flags, o.run_id,
-                                  {"trim", "engine", "orchestrator"}, progress);
+      std::vector<std::string> needed{"trim", "engine", "orchestrator"};
+      if (loaded.needs_emissions) needed.insert(needed.begin() + 2, "emissions");
+      auto session = OpenServices(o.services, o.replicas, flags, o.run_id, needed, progress);
       result = job::ParseStudyResult(SubmitAndFetch(*session.participant, bundle, o.timeout_s, progress));
       result.provenance.strings["namespace"] = session.use.namespace_name;
       const int killed = session.Close();
