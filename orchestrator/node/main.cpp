@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -145,16 +146,19 @@ class Executor {
                        std::chrono::steady_clock::time_point started) {
     auto study = job::LoadStudy(bundle);
     for (const auto& d : study.documents) holder_.Add(d.kind, d.name, d.text);
-    if (study.needs_emissions) {
-      throw std::logic_error("study kind " + study.kind + ": the emissions port is not wired yet");
-    }
     const auto po = PortOptions(context);
     ports::DdsTrimPort trim(participant_, study.aircraft_ref, study.aircraft->power.engine_count, po);
     ports::DdsEnginePort engine(participant_, study.engine_ref, po);
+    // A study that runs the emissions model (a sweep's missions): the port of the mission path.
+    std::optional<ports::DdsEmissionsPort> emissions;
+    if (study.needs_emissions) emissions.emplace(participant_, study.combustor_refs, po);
     // Power available travels on its own topic pair (hector/v1/engine/rating/*), its own client.
-    RequireReplicas({{"trim", [&](Ms w) { return trim.client().WaitForReplicas(1, w); }},
-                     {"engine", [&](Ms w) { return engine.client().WaitForReplicas(1, w); }},
-                     {"engine(rating)", [&](Ms w) { return engine.rating_client().WaitForReplicas(1, w); }}});
+    std::vector<std::pair<std::string, std::function<bool(Ms)>>> needed = {
+        {"trim", [&](Ms w) { return trim.client().WaitForReplicas(1, w); }},
+        {"engine", [&](Ms w) { return engine.client().WaitForReplicas(1, w); }},
+        {"engine(rating)", [&](Ms w) { return engine.rating_client().WaitForReplicas(1, w); }}};
+    if (emissions) needed.push_back({"emissions", [&](Ms w) { return emissions->client().WaitForReplicas(1, w); }});
+    RequireReplicas(needed);
     v1::MissionProgress p;
     p.orchestrator_instance(instance_);
     p.run_id(context.run_id);
@@ -173,16 +177,21 @@ class Executor {
           job::DescribeStudyProgress(study, done, total, trim.counters().points, elapsed));
     };
     context.set_progress(job::DescribeStudyProgress(study, 0, study.task_count, 0, 0.0));
-    auto result = job::RunStudy(study, {&trim, &engine, nullptr}, on_progress, context.cancel);
+    auto result = job::RunStudy(study, {&trim, &engine, emissions ? &*emissions : nullptr}, on_progress,
+                                context.cancel);
     auto& prov = result.provenance;
     prov.strings["orchestrator"] = instance_;
     prov.strings["run_id"] = context.run_id;
     prov.strings["services"] = "dds";
     for (auto& r : trim.records()) prov.services.push_back(r);
     for (auto& r : engine.records()) prov.services.push_back(r);
+    if (emissions) {
+      for (auto& r : emissions->records()) prov.services.push_back(r);
+    }
     prov.numbers["resent_requests"] =
         static_cast<double>(trim.client().counters().resent + engine.client().counters().resent +
-                            engine.rating_client().counters().resent);
+                            engine.rating_client().counters().resent +
+                            (emissions ? emissions->client().counters().resent : 0));
     prov.numbers["orchestrator_wall_time_s"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     p.state("done");
