@@ -27,3 +27,8 @@ add_dependencies(payload_range_service_test hector hector-trim hector-engine hec
 hector_gtest(study_service_test integration DOMAIN 15 LOCK TIMEOUT 240
              SOURCES study_service_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(study_service_test hector hector-trim hector-engine hector-orchestrator)
+# The sweep study kind (issue 15 item 1): document and validator errors, codec, in-process runs
+# against the same missions run alone, the checkpoint hook, cancel (unit).
+hector_gtest(sweep_study_test unit TIMEOUT 240 SOURCES sweep_study_test.cpp
+             LIBS hector_mission_job nlohmann_json::nlohmann_json)
+add_dependencies(sweep_study_test hector)

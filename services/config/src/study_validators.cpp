@@ -184,7 +184,7 @@ void ValidateSweepStudy(const google::protobuf::Message& message, Checker& c) {
     }
     std::vector<double> values(a.values().begin(), a.values().end());
     const bool both = a.values_size() > 0 && a.has_grid();
-    ac.Check(!both, "grid", "",
+    ac.Check(!both, "grid", "values and grid",
              "an axis gives its values either as `values` or as `grid { min step max }`, not both");
     ac.Check(a.values_size() > 0 || a.has_grid(), "values", "none",
              "an axis gives its values as `values` or as `grid { min step max }`");
