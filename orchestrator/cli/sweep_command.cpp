@@ -68,8 +68,8 @@ int Run(const SweepArgs& args, const dds::CommonFlags& flags) {
   job::StudyResult result;
   try {
     result = RunStudyWhereAsked(bundle, loaded,
-                                {kName, args.in_process, args.services, args.replicas, args.timeout_s,
-                                 args.quiet, settings.run_id},
+                                {kName, args.in_process, args.services, args.replicas,
+                                 args.timeout_s, args.quiet, settings.run_id},
                                 flags);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: %s\n", kName, e.what());
@@ -81,10 +81,13 @@ int Run(const SweepArgs& args, const dds::CommonFlags& flags) {
   }
   std::fputs(job::WriteSweepSummary(result).c_str(), stdout);
   std::fflush(stdout);
-  if (!args.json_path.empty() && !WriteFile(args.json_path, job::WriteSweepJson(result))) return kExitInvalid;
-  if (!args.csv_path.empty() && !WriteFile(args.csv_path, job::WriteSweepCsv(result))) return kExitInvalid;
+  if (!args.json_path.empty() && !WriteFile(args.json_path, job::WriteSweepJson(result)))
+    return kExitInvalid;
+  if (!args.csv_path.empty() && !WriteFile(args.csv_path, job::WriteSweepCsv(result)))
+    return kExitInvalid;
   for (const auto& p : result.sweep->points) {
-    if (p.status != "converged") return kExitInvalid;  // as `hector run`: 1 unless every mission converged
+    if (p.status != "converged")
+      return kExitInvalid;  // as `hector run`: 1 unless every mission converged
   }
   return kExitOk;
 }
@@ -105,7 +108,8 @@ void AddSweepCommand(CLI::App& app, const dds::CommonFlags& flags, std::function
   cmd->add_option("--max-iterations", args->max_iterations, "fuel iterations of each point")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  cmd->add_option("--json", args->json_path, "write the sweep result (JSON: points and provenance)");
+  cmd->add_option("--json", args->json_path,
+                  "write the sweep result (JSON: points and provenance)");
   cmd->add_option("--csv", args->csv_path, "write one row per point as CSV");
   cmd->add_flag("--in-process", args->in_process, "run the models here (no DDS participant)");
   cmd->add_option("--services", args->services,

@@ -20,7 +20,8 @@
 
 namespace hector::job {
 
-std::string SweepPointLabel(const std::vector<std::string>& axes, const std::vector<double>& values) {
+std::string SweepPointLabel(const std::vector<std::string>& axes,
+                            const std::vector<double>& values) {
   std::string out;
   for (std::size_t k = 0; k < axes.size() && k < values.size(); ++k) {
     out += (k == 0 ? "" : " ") + axes[k] + "=" + config::FormatValue(values[k]);
@@ -78,8 +79,9 @@ void LoadSweep(const doc::MissionBundle& bundle, const BundledModels& models, Lo
   auto plan = std::make_shared<SweepPlan>();
   plan->definition = ParseSweep(s.name(), s.text());
   if (plan->definition.mission_path != bundle.mission_name()) {
-    throw std::runtime_error("study " + s.name() + " names the mission " + plan->definition.mission_path +
-                             " but the bundle carries " + bundle.mission_name());
+    throw std::runtime_error("study " + s.name() + " names the mission " +
+                             plan->definition.mission_path + " but the bundle carries " +
+                             bundle.mission_name());
   }
   // The base mission and the combustors, exactly as a mission job loads them.
   const auto base = LoadJob(bundle);
@@ -89,7 +91,8 @@ void LoadSweep(const doc::MissionBundle& bundle, const BundledModels& models, Lo
   study.name = plan->definition.name;
   auto mdoc = config::ParseDocument(bundle.mission_name(), bundle.mission_text());
   const auto* m = dynamic_cast<const doc::Mission*>(mdoc.message.get());
-  if (!mdoc.ok() || m == nullptr) Fail("mission " + bundle.mission_name() + " does not load", mdoc.diagnostics);
+  if (!mdoc.ok() || m == nullptr)
+    Fail("mission " + bundle.mission_name() + " does not load", mdoc.diagnostics);
   plan->base = *m;
   plan->mission_name = bundle.mission_name();
   plan->run_options = bundle.options();
@@ -99,7 +102,8 @@ void LoadSweep(const doc::MissionBundle& bundle, const BundledModels& models, Lo
   plan->calibrations = base.options.calibrations;
   plan->combustor_refs = base.combustor_refs;
   for (std::size_t k = 0; k < plan->definition.axes.size(); ++k) {
-    if (plan->definition.axes[k].name == config::kSweepTakeoffFuelAxis) plan->takeoff_fuel_axis = static_cast<int>(k);
+    if (plan->definition.axes[k].name == config::kSweepTakeoffFuelAxis)
+      plan->takeoff_fuel_axis = static_cast<int>(k);
   }
   study.task_count = static_cast<int>(plan->definition.point_count);
   study.sweep = std::move(plan);
@@ -121,10 +125,10 @@ mission::MissionResult RunSweepPoint(const SweepPlan& plan, const std::vector<do
     }
     LoadedJob job;
     {
-      config::ScopedDocumentOverlay overlay(std::map<std::string, std::string>{
-          {plan.aircraft_name, plan.aircraft_text}});
-      LoadJobMission(plan.mission_name, config::MissionDocumentText(m), plan.run_options, plan.models,
-                     plan.calibrations, job);
+      config::ScopedDocumentOverlay overlay(
+          std::map<std::string, std::string>{{plan.aircraft_name, plan.aircraft_text}});
+      LoadJobMission(plan.mission_name, config::MissionDocumentText(m), plan.run_options,
+                     plan.models, plan.calibrations, job);
     }
     job.aircraft_ref = plan.models.aircraft_ref;
     job.engine_ref = plan.models.engine_ref;
@@ -148,13 +152,15 @@ mission::MissionResult RunSweepPoint(const SweepPlan& plan, const std::vector<do
         r = std::move(first);
         r.status = mission::MissionStatus::kInfeasible;
         r.converged = false;
-        r.message = "take-off fuel " + config::FormatValue(fuel) + " kg is below the mission's burn " +
-                    config::FormatValue(r.history.back().fuel_burn_kg) + " kg at that take-off fuel";
+        r.message =
+            "take-off fuel " + config::FormatValue(fuel) + " kg is below the mission's burn " +
+            config::FormatValue(r.history.back().fuel_burn_kg) + " kg at that take-off fuel";
       } else {
         auto fixed = options;
         fixed.initial_takeoff_fuel_kg = fuel;
         fixed.max_iterations = 1;
-        fixed.reserve = {mission::ReservePolicy::Kind::kFixed, fuel - first.history.back().fuel_burn_kg};
+        fixed.reserve = {mission::ReservePolicy::Kind::kFixed,
+                         fuel - first.history.back().fuel_burn_kg};
         r = mission::RunMission(job.mission.name, job.profile, ports, fixed);
       }
     } else {
@@ -198,13 +204,15 @@ void RunSweep(const LoadedStudy& study, const mission::MissionPorts& ports,
         const auto values = mission::SweepPointValues(plan.definition, i);
         std::optional<std::string> stored;
         if (checkpoint != nullptr) stored = checkpoint->Stored(i);
-        mission::MissionResult r = stored ? ParseResult(*stored) : RunSweepPoint(plan, values, ports, cancel);
+        mission::MissionResult r =
+            stored ? ParseResult(*stored) : RunSweepPoint(plan, values, ports, cancel);
         if (!stored && (r.status == mission::MissionStatus::kCancelled || stopped())) return;
         sweep.points[i] = Row(i, values, r);
         done_flags[i] = 1;
         if (!stored && checkpoint != nullptr) {
-          checkpoint->Completed({i, SweepPointLabel(sweep.axes, values), mission::MissionStatusName(r.status),
-                                 r.fuel_burn_kg, SerializeResult(r)});
+          checkpoint->Completed({i, SweepPointLabel(sweep.axes, values),
+                                 mission::MissionStatusName(r.status), r.fuel_burn_kg,
+                                 SerializeResult(r)});
         }
         std::lock_guard<std::mutex> lock(mutex);
         ++done;
@@ -218,8 +226,8 @@ void RunSweep(const LoadedStudy& study, const mission::MissionPorts& ports,
       }
     }
   };
-  const auto threads = static_cast<std::size_t>(
-      std::min<std::uint64_t>(static_cast<std::uint64_t>(std::max(1, plan.definition.concurrency)), n));
+  const auto threads = static_cast<std::size_t>(std::min<std::uint64_t>(
+      static_cast<std::uint64_t>(std::max(1, plan.definition.concurrency)), n));
   std::vector<std::thread> pool;
   pool.reserve(threads);
   for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(worker);
@@ -227,7 +235,8 @@ void RunSweep(const LoadedStudy& study, const mission::MissionPorts& ports,
   if (error) std::rethrow_exception(error);
   if (cancel != nullptr && cancel->load()) return;  // RunStudy throws "cancelled"
   for (std::uint64_t i = 0; i < n; ++i) {
-    if (done_flags[i] == 0) throw std::logic_error("sweep: point " + std::to_string(i) + " was not run");
+    if (done_flags[i] == 0)
+      throw std::logic_error("sweep: point " + std::to_string(i) + " was not run");
   }
   result.sweep = std::move(sweep);
   result.provenance.numbers["points"] = static_cast<double>(n);
@@ -236,7 +245,8 @@ void RunSweep(const LoadedStudy& study, const mission::MissionPorts& ports,
   result.provenance.strings["mission"] = plan.mission_name;
   result.provenance.strings["schedule"] =
       plan.run_options.schedule().empty() ? "sequential" : plan.run_options.schedule();
-  result.provenance.tolerance = plan.run_options.tolerance() > 0.0 ? plan.run_options.tolerance() : 1.0e-4;
+  result.provenance.tolerance =
+      plan.run_options.tolerance() > 0.0 ? plan.run_options.tolerance() : 1.0e-4;
 }
 
 }  // namespace detail

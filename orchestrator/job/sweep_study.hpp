@@ -15,9 +15,9 @@ namespace hector::job {
 /// What a sweep needs to build and run its points.
 struct SweepPlan {
   mission::SweepStudyDefinition definition;
-  doc::Mission base;           // the base mission document
-  std::string mission_name;    // its bundled path (the base of its aircraft path)
-  doc::RunOptions run_options; // the bundle's
+  doc::Mission base;            // the base mission document
+  std::string mission_name;     // its bundled path (the base of its aircraft path)
+  doc::RunOptions run_options;  // the bundle's
   detail::BundledModels models;
   std::string aircraft_name, aircraft_text;  // the bundled aircraft (the points' overlay)
   std::vector<std::string> calibrations;

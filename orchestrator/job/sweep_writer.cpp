@@ -57,7 +57,8 @@ std::string WriteSweepJson(const StudyResult& result) {
     Json q;
     q["index"] = p.index;
     q["label"] = SweepPointLabel(s.axes, p.values);
-    for (std::size_t k = 0; k < s.axes.size() && k < p.values.size(); ++k) q[s.axes[k]] = p.values[k];
+    for (std::size_t k = 0; k < s.axes.size() && k < p.values.size(); ++k)
+      q[s.axes[k]] = p.values[k];
     q["status"] = p.status;
     q["reason"] = p.reason;
     q["iterations"] = p.iterations;
@@ -108,7 +109,8 @@ std::string WriteSweepCsv(const StudyResult& result) {
   std::ostringstream csv;
   csv << "index";
   for (const auto& a : s.axes) csv << "," << a;
-  csv << ",status,iterations,fuel_burn_kg,takeoff_fuel_kg,reserve_kg,takeoff_mass_kg,time_s,range_km,"
+  csv << ",status,iterations,fuel_burn_kg,takeoff_fuel_kg,reserve_kg,takeoff_mass_kg,time_s,range_"
+         "km,"
          "co2_kg,h2o_kg";
   for (const auto& d : sets) csv << ",nox_" << d << "_kg";
   csv << ",p_mean_hp,wf_mean_kg_per_s,reason\n";
@@ -161,8 +163,8 @@ std::string WriteSweepSummary(const StudyResult& result) {
       any = true;
     }
     if (n > 30 && i == 20) {
-      std::snprintf(line, sizeof line, "%6s ... %zu more points (the JSON and CSV list every one)\n", "",
-                    n - 30);
+      std::snprintf(line, sizeof line,
+                    "%6s ... %zu more points (the JSON and CSV list every one)\n", "", n - 30);
       out += line;
     }
     if (n > 30 && i >= 20 && i < n - 10) continue;
@@ -174,17 +176,18 @@ std::string WriteSweepSummary(const StudyResult& result) {
     }
     const auto it = p.nox_kg.find(nox);
     std::snprintf(line, sizeof line, "%6llu%s %-14s %9.3f %9.3f %7.0f %9.2f %10.1f %4d%s%s\n",
-                  static_cast<unsigned long long>(p.index), vals.c_str(), p.status.c_str(), p.fuel_burn_kg,
-                  p.takeoff_fuel_kg, p.time_s, p.range_km,
+                  static_cast<unsigned long long>(p.index), vals.c_str(), p.status.c_str(),
+                  p.fuel_burn_kg, p.takeoff_fuel_kg, p.time_s, p.range_km,
                   it == p.nox_kg.end() ? 0.0 : it->second * 1000.0, p.iterations,
                   p.reason.empty() ? "" : "  ", p.reason.substr(0, 80).c_str());
     out += line;
   }
   if (any) {
-    std::snprintf(line, sizeof line, "%d of %zu converged; fuel burn %.3f to %.3f kg; %.2f s\n", converged, n,
-                  lo, hi, result.provenance.wall_time_s);
+    std::snprintf(line, sizeof line, "%d of %zu converged; fuel burn %.3f to %.3f kg; %.2f s\n",
+                  converged, n, lo, hi, result.provenance.wall_time_s);
   } else {
-    std::snprintf(line, sizeof line, "0 of %zu converged; %.2f s\n", n, result.provenance.wall_time_s);
+    std::snprintf(line, sizeof line, "0 of %zu converged; %.2f s\n", n,
+                  result.provenance.wall_time_s);
   }
   out += line;
   return out;

@@ -48,8 +48,11 @@ std::string Patm() { return SourcePath("data/missions/patm.textproto"); }
 
 std::string SweepText(const std::string& name, const std::string& axes, int concurrency = 0) {
   return "# proto-message: hector.doc.SweepStudy\n"
-         "header { kind: \"sweep-study\" name: \"" + name + "\" version: 1 }\n"
-         "mission: \"" + Patm() + "\"\n" + axes +
+         "header { kind: \"sweep-study\" name: \"" +
+         name +
+         "\" version: 1 }\n"
+         "mission: \"" +
+         Patm() + "\"\n" + axes +
          (concurrency > 0 ? "concurrency: " + std::to_string(concurrency) + "\n" : "");
 }
 
@@ -71,7 +74,8 @@ bool HasError(const std::vector<std::string>& errors, const std::string& text) {
 // ------------------------------------------------------------------------------- the document
 TEST(SweepDocument, TheShippedSweepLoads) {
   const auto loaded = mission::LoadSweepStudy(SourcePath("data/studies/patm-sweep.textproto"));
-  ASSERT_TRUE(loaded.study.has_value()) << (loaded.diagnostics.empty() ? "" : loaded.diagnostics[0].ToString());
+  ASSERT_TRUE(loaded.study.has_value())
+      << (loaded.diagnostics.empty() ? "" : loaded.diagnostics[0].ToString());
   const auto& s = *loaded.study;
   EXPECT_EQ(s.name, "patm-sweep");
   EXPECT_EQ(s.mission_path, Patm());
@@ -90,13 +94,13 @@ TEST(SweepDocument, TheShippedSweepLoads) {
 }
 
 const char* kBadAxes =
-    "axes { name: \"payload\" values: [1] }\n"                                  // 4
-    "axes { name: \"isa_dev_K\" values: [0, 70] }\n"                            // 5
-    "axes { name: \"isa_dev_K\" values: [5] }\n"                                // 6
+    "axes { name: \"payload\" values: [1] }\n"                                    // 4
+    "axes { name: \"isa_dev_K\" values: [0, 70] }\n"                              // 5
+    "axes { name: \"isa_dev_K\" values: [5] }\n"                                  // 6
     "axes { name: \"reserve_kg\" values: [1] grid { min: 0 step: 1 max: 2 } }\n"  // 7
-    "axes { name: \"altitude_offset_m\" grid { min: 0 step: 0 max: 100 } }\n"   // 8
+    "axes { name: \"altitude_offset_m\" grid { min: 0 step: 0 max: 100 } }\n"     // 8
     "axes { name: \"cruise_airspeed_kt\" grid { min: 100 step: 10 max: 90 } }\n"  // 9
-    "axes { name: \"takeoff_fuel_kg\" values: [70] }\n";                        // 10
+    "axes { name: \"takeoff_fuel_kg\" values: [70] }\n";                          // 10
 
 TEST(SweepDocument, EveryViolationIsReportedAtItsPlace) {
   const auto dir = test::MakeTempDir();
@@ -104,12 +108,16 @@ TEST(SweepDocument, EveryViolationIsReportedAtItsPlace) {
   const auto loaded = mission::LoadSweepStudy(path);
   EXPECT_FALSE(loaded.study.has_value());
   const auto e = Errors(loaded.diagnostics);
-  EXPECT_TRUE(HasError(e, path + ":4:8: axes[0].name: value \"payload\" violates: an axis name (payload_kg, "
-                          "takeoff_fuel_kg, reserve_kg, isa_dev_K, altitude_offset_m, cruise_airspeed_kt)"));
-  EXPECT_TRUE(HasError(e, path + ":5:26: axes[1].values[1]: value 70 violates: -60 <= isa_dev_K <= 60"));
-  EXPECT_TRUE(HasError(e, path + ":6:8: axes[2].name: value \"isa_dev_K\" violates: each axis at most once"));
-  EXPECT_TRUE(HasError(e, path + ":7:39: axes[3].grid: value values and grid violates: an axis gives its "
-                          "values either as `values` or as `grid { min step max }`, not both"));
+  EXPECT_TRUE(HasError(
+      e, path + ":4:8: axes[0].name: value \"payload\" violates: an axis name (payload_kg, "
+                "takeoff_fuel_kg, reserve_kg, isa_dev_K, altitude_offset_m, cruise_airspeed_kt)"));
+  EXPECT_TRUE(
+      HasError(e, path + ":5:26: axes[1].values[1]: value 70 violates: -60 <= isa_dev_K <= 60"));
+  EXPECT_TRUE(HasError(
+      e, path + ":6:8: axes[2].name: value \"isa_dev_K\" violates: each axis at most once"));
+  EXPECT_TRUE(
+      HasError(e, path + ":7:39: axes[3].grid: value values and grid violates: an axis gives its "
+                         "values either as `values` or as `grid { min step max }`, not both"));
   EXPECT_TRUE(HasError(e, path + ":8:48: axes[4].grid.step: value 0 violates: step > 0"));
   EXPECT_TRUE(HasError(e, path + ":9:60: axes[5].grid.max: value 90 violates: max >= min"));
   EXPECT_TRUE(HasError(e, "axes: value takeoff_fuel_kg and reserve_kg violates: not both"));
@@ -120,40 +128,50 @@ TEST(SweepDocument, EveryViolationIsReportedAtItsPlace) {
 
 TEST(SweepDocument, TooManyPointsAndAValueWhoseMissionDoesNotValidate) {
   const auto dir = test::MakeTempDir();
-  const auto path = Write(dir, "many.textproto",
-                          SweepText("many",
-                                    "axes { name: \"payload_kg\" grid { min: 0 step: 1 max: 99 } }\n"
-                                    "axes { name: \"isa_dev_K\" grid { min: -50 step: 1 max: 50 } }\n"
-                                    "axes { name: \"cruise_airspeed_kt\" values: [200, 100] }\n"));
+  const auto path =
+      Write(dir, "many.textproto",
+            SweepText("many",
+                      "axes { name: \"payload_kg\" grid { min: 0 step: 1 max: 99 } }\n"
+                      "axes { name: \"isa_dev_K\" grid { min: -50 step: 1 max: 50 } }\n"
+                      "axes { name: \"cruise_airspeed_kt\" values: [200, 100] }\n"));
   const auto e = Errors(mission::LoadSweepStudy(path).diagnostics);
   EXPECT_TRUE(HasError(e, path + ":4:1: axes: value 20200 points violates: at most 10000 points"));
   // 200 kt is beyond the mission's own airspeed rule: the point's mission would not validate.
-  EXPECT_TRUE(HasError(e, path + ":6:35: axes[2].values[0]: value 200 violates: the mission " + Patm() +
-                              " with cruise_airspeed_kt = 200 validates (tasks[4].cruise.airspeed_m_per_s:"));
+  EXPECT_TRUE(HasError(
+      e, path + ":6:35: axes[2].values[0]: value 200 violates: the mission " + Patm() +
+             " with cruise_airspeed_kt = 200 validates (tasks[4].cruise.airspeed_m_per_s:"));
   EXPECT_EQ(e.size(), 2u);
 
   // A grid of more than 1000 values, and no axes at all.
-  const auto grid = Write(dir, "grid.textproto",
-                          SweepText("grid", "axes { name: \"payload_kg\" grid { min: 0 step: 0.01 max: 20 } }\n"));
-  EXPECT_TRUE(HasError(Errors(mission::LoadSweepStudy(grid).diagnostics),
-                       "axes[0].grid.step: value 0.01 violates: at most 1000 values from min to max"));
+  const auto grid = Write(
+      dir, "grid.textproto",
+      SweepText("grid", "axes { name: \"payload_kg\" grid { min: 0 step: 0.01 max: 20 } }\n"));
+  EXPECT_TRUE(
+      HasError(Errors(mission::LoadSweepStudy(grid).diagnostics),
+               "axes[0].grid.step: value 0.01 violates: at most 1000 values from min to max"));
   const auto none = Write(dir, "none.textproto", SweepText("none", ""));
   EXPECT_TRUE(HasError(Errors(mission::LoadSweepStudy(none).diagnostics),
                        "axes: value 0 axes violates: a sweep has at least one axis"));
   // An axis that cannot apply to the mission: PATM has cruise elements, a hover-only one has none.
-  const auto hover = Write(dir, "hover.textproto",
-                           "# proto-message: hector.doc.Mission\n"
-                           "header { kind: \"mission\" name: \"hover\" version: 1 }\n"
-                           "aircraft: \"" + SourcePath("data/aircraft/bo105.textproto") + "\"\n"
-                           "origin { name: \"o\" latitude_deg: 52 longitude_deg: 9 ground_elevation_m: 0 }\n"
-                           "tasks { label: \"idle\" ground_idle { duration_s: 60 } }\n");
+  const auto hover =
+      Write(dir, "hover.textproto",
+            "# proto-message: hector.doc.Mission\n"
+            "header { kind: \"mission\" name: \"hover\" version: 1 }\n"
+            "aircraft: \"" +
+                SourcePath("data/aircraft/bo105.textproto") +
+                "\"\n"
+                "origin { name: \"o\" latitude_deg: 52 longitude_deg: 9 ground_elevation_m: 0 }\n"
+                "tasks { label: \"idle\" ground_idle { duration_s: 60 } }\n");
   const auto no_cruise = Write(dir, "no-cruise.textproto",
                                "# proto-message: hector.doc.SweepStudy\n"
                                "header { kind: \"sweep-study\" name: \"no-cruise\" version: 1 }\n"
-                               "mission: \"" + hover + "\"\n"
-                               "axes { name: \"cruise_airspeed_kt\" values: [100] }\n");
-  EXPECT_TRUE(HasError(Errors(mission::LoadSweepStudy(no_cruise).diagnostics),
-                       "axes[0].name: value \"cruise_airspeed_kt\" violates: the mission has no cruise element"));
+                               "mission: \"" +
+                                   hover +
+                                   "\"\n"
+                                   "axes { name: \"cruise_airspeed_kt\" values: [100] }\n");
+  EXPECT_TRUE(HasError(
+      Errors(mission::LoadSweepStudy(no_cruise).diagnostics),
+      "axes[0].name: value \"cruise_airspeed_kt\" violates: the mission has no cruise element"));
 }
 
 TEST(SweepDocument, HectorValidateReportsTheSameErrors) {
@@ -161,11 +179,13 @@ TEST(SweepDocument, HectorValidateReportsTheSameErrors) {
   const auto bad = Write(dir, "bad.textproto", SweepText("bad", kBadAxes, 300));
   const auto r = test::RunCommand({test::BinPath("hector"), "validate", bad});
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_NE(r.err.find(bad + ":4:8: axes[0].name: value \"payload\" violates: an axis name"), std::string::npos)
+  EXPECT_NE(r.err.find(bad + ":4:8: axes[0].name: value \"payload\" violates: an axis name"),
+            std::string::npos)
       << r.err;
-  EXPECT_NE(r.err.find(bad + ":8:48: axes[4].grid.step: value 0 violates: step > 0"), std::string::npos);
-  const auto good = test::RunCommand({test::BinPath("hector"), "validate",
-                                      SourcePath("data/studies/patm-sweep.textproto")});
+  EXPECT_NE(r.err.find(bad + ":8:48: axes[4].grid.step: value 0 violates: step > 0"),
+            std::string::npos);
+  const auto good = test::RunCommand(
+      {test::BinPath("hector"), "validate", SourcePath("data/studies/patm-sweep.textproto")});
   EXPECT_EQ(good.exit_code, 0) << good.err;
   EXPECT_NE(good.out.find("ok (hector.doc.SweepStudy)"), std::string::npos) << good.out;
 }
@@ -184,11 +204,16 @@ TEST(SweepCodec, RoundTripIsBitIdentical) {
   auto d = [&k]() {
     ++k;
     switch (k % 5) {
-      case 0: return -0.0;
-      case 1: return std::numeric_limits<double>::denorm_min() * k;
-      case 2: return std::bit_cast<double>(0x7ff8000000000000ull | static_cast<std::uint64_t>(k));
-      case 3: return 1e300 * k;
-      default: return std::nextafter(k / 3.0, 1e9);
+      case 0:
+        return -0.0;
+      case 1:
+        return std::numeric_limits<double>::denorm_min() * k;
+      case 2:
+        return std::bit_cast<double>(0x7ff8000000000000ull | static_cast<std::uint64_t>(k));
+      case 3:
+        return 1e300 * k;
+      default:
+        return std::nextafter(k / 3.0, 1e9);
     }
   };
   for (std::uint64_t i = 0; i < 2; ++i) {
@@ -227,14 +252,20 @@ TEST(SweepCodec, RoundTripIsBitIdentical) {
     const auto& y = b.points[i];
     EXPECT_EQ(x.index, y.index);
     ASSERT_EQ(x.values.size(), y.values.size());
-    for (std::size_t j = 0; j < x.values.size(); ++j) EXPECT_EQ(Bits(x.values[j]), Bits(y.values[j]));
+    for (std::size_t j = 0; j < x.values.size(); ++j)
+      EXPECT_EQ(Bits(x.values[j]), Bits(y.values[j]));
     EXPECT_EQ(x.status, y.status);
     EXPECT_EQ(x.reason, y.reason);
     EXPECT_EQ(x.iterations, y.iterations);
-    for (auto [u, v] : {std::pair{x.fuel_burn_kg, y.fuel_burn_kg}, {x.takeoff_fuel_kg, y.takeoff_fuel_kg},
-                        {x.reserve_kg, y.reserve_kg}, {x.takeoff_mass_kg, y.takeoff_mass_kg},
-                        {x.time_s, y.time_s}, {x.range_km, y.range_km}, {x.co2_kg, y.co2_kg},
-                        {x.h2o_kg, y.h2o_kg}, {x.p_mean_hp, y.p_mean_hp},
+    for (auto [u, v] : {std::pair{x.fuel_burn_kg, y.fuel_burn_kg},
+                        {x.takeoff_fuel_kg, y.takeoff_fuel_kg},
+                        {x.reserve_kg, y.reserve_kg},
+                        {x.takeoff_mass_kg, y.takeoff_mass_kg},
+                        {x.time_s, y.time_s},
+                        {x.range_km, y.range_km},
+                        {x.co2_kg, y.co2_kg},
+                        {x.h2o_kg, y.h2o_kg},
+                        {x.p_mean_hp, y.p_mean_hp},
                         {x.wf_mean_kg_per_s, y.wf_mean_kg_per_s}}) {
       EXPECT_EQ(Bits(u), Bits(v));
     }
@@ -320,8 +351,9 @@ void ExpectSameTable(const SweepResult& a, const SweepResult& b) {
 /// hand (text edits, not the sweep's own code), its aircraft path made absolute.
 std::string HandWrittenPoint(const std::string& dir, double payload_kg, double cruise_kt) {
   std::string text = ReadAll(Patm());
-  text = std::regex_replace(text, std::regex("initial_payload_kg: 0\n"),
-                            "initial_payload_kg: " + std::to_string(static_cast<int>(payload_kg)) + "\n");
+  text = std::regex_replace(
+      text, std::regex("initial_payload_kg: 0\n"),
+      "initial_payload_kg: " + std::to_string(static_cast<int>(payload_kg)) + "\n");
   text = std::regex_replace(text, std::regex("aircraft: \"../aircraft/bo105.textproto\""),
                             "aircraft: \"" + SourcePath("data/aircraft/bo105.textproto") + "\"");
   char speed[64];
@@ -330,7 +362,8 @@ std::string HandWrittenPoint(const std::string& dir, double payload_kg, double c
   std::istringstream lines(text);
   for (std::string line; std::getline(lines, line);) {
     if (line.find(" cruise {") != std::string::npos) {
-      line = std::regex_replace(line, std::regex("airspeed_m_per_s: [0-9.]+"), std::string("airspeed_m_per_s: ") + speed);
+      line = std::regex_replace(line, std::regex("airspeed_m_per_s: [0-9.]+"),
+                                std::string("airspeed_m_per_s: ") + speed);
     }
     out += line + "\n";
   }
@@ -347,10 +380,13 @@ TEST(SweepRun, ThreePointsEqualTheSameMissionsRunAlone) {
   FakeCheckpoint checkpoint;
   std::vector<std::pair<int, int>> progress;
   std::mutex mutex;
-  const auto result = RunStudy(study, ports.ports(), [&](int done, int total) {
-    std::lock_guard<std::mutex> lock(mutex);
-    progress.emplace_back(done, total);
-  }, nullptr, &checkpoint);
+  const auto result = RunStudy(
+      study, ports.ports(),
+      [&](int done, int total) {
+        std::lock_guard<std::mutex> lock(mutex);
+        progress.emplace_back(done, total);
+      },
+      nullptr, &checkpoint);
   ASSERT_TRUE(result.sweep.has_value());
   const auto& s = *result.sweep;
   EXPECT_EQ(s.axes, (std::vector<std::string>{"payload_kg", "cruise_airspeed_kt"}));
@@ -369,7 +405,8 @@ TEST(SweepRun, ThreePointsEqualTheSameMissionsRunAlone) {
     // The same mission, written by hand and run alone as `hector run --in-process` runs it.
     auto job = LoadJob(BuildBundle(HandWrittenPoint(dir, payload, 100.0), RunSettings{}));
     auto alone_ports = MakeInProcessPorts(job);
-    const auto alone = mission::RunMission(job.mission.name, job.profile, alone_ports.ports(), job.options);
+    const auto alone =
+        mission::RunMission(job.mission.name, job.profile, alone_ports.ports(), job.options);
     ASSERT_EQ(alone.status, mission::MissionStatus::kConverged) << alone.message;
     EXPECT_EQ(p.status, "converged");
     EXPECT_EQ(p.reason, "");
@@ -387,13 +424,16 @@ TEST(SweepRun, ThreePointsEqualTheSameMissionsRunAlone) {
     EXPECT_EQ(Bits(p.wf_mean_kg_per_s), Bits(alone.wf_mean_kg_per_s));
     // The checkpoint got the point's full mission result: the same mission, segment by segment.
     const auto& c = checkpoint.completed.at(i);
-    EXPECT_EQ(c.label, "payload_kg=" + std::to_string(static_cast<int>(payload)) + " cruise_airspeed_kt=100");
+    EXPECT_EQ(c.label, "payload_kg=" + std::to_string(static_cast<int>(payload)) +
+                           " cruise_airspeed_kt=100");
     EXPECT_EQ(c.status, "converged");
     EXPECT_EQ(Bits(c.fuel_burn_kg), Bits(alone.fuel_burn_kg));
     const auto full = ParseResult(c.result);
     ASSERT_EQ(full.segments.size(), alone.segments.size());
     for (std::size_t k = 0; k < full.segments.size(); ++k) {
-      ASSERT_EQ(Bits(full.segments[k].cumulative_fuel_kg), Bits(alone.segments[k].cumulative_fuel_kg)) << k;
+      ASSERT_EQ(Bits(full.segments[k].cumulative_fuel_kg),
+                Bits(alone.segments[k].cumulative_fuel_kg))
+          << k;
     }
   }
   // More payload, more fuel; 100 kt is not PATM's 60/50 m/s.
@@ -411,7 +451,8 @@ TEST(SweepRun, ThreePointsEqualTheSameMissionsRunAlone) {
   EXPECT_EQ(json["points"][1]["payload_kg"].get<double>(), 30.0);
   EXPECT_EQ(json["points"][1]["cruise_airspeed_kt"].get<double>(), 100.0);
   EXPECT_EQ(json["points"][1]["fuel_burn_kg"].get<double>(), s.points[1].fuel_burn_kg);
-  EXPECT_EQ(json["points"][1]["nox_kg"]["foca-approx"].get<double>(), s.points[1].nox_kg.at("foca-approx"));
+  EXPECT_EQ(json["points"][1]["nox_kg"]["foca-approx"].get<double>(),
+            s.points[1].nox_kg.at("foca-approx"));
   EXPECT_EQ(json["points"][1]["status"], "converged");
   EXPECT_EQ(json["provenance"]["study_kind"], "sweep-study");
   EXPECT_EQ(json["provenance"]["mission"], Patm());
@@ -484,8 +525,9 @@ TEST(SweepRun, CancelBeforeTheStartThrowsCancelledAndRunsNothing) {
 
 TEST(SweepRun, TheTakeoffFuelAxisFliesTheMissionAtThatFuel) {
   const auto dir = test::MakeTempDir();
-  const auto path = Write(dir, "fuel.textproto",
-                          SweepText("fuel", "axes { name: \"takeoff_fuel_kg\" values: [80, 40] }\n", 2));
+  const auto path =
+      Write(dir, "fuel.textproto",
+            SweepText("fuel", "axes { name: \"takeoff_fuel_kg\" values: [80, 40] }\n", 2));
   const auto study = LoadStudy(BuildStudyBundleFromFile(path, std::string("run-fuel")));
   Ports ports(study);
   FakeCheckpoint checkpoint;
@@ -503,7 +545,8 @@ TEST(SweepRun, TheTakeoffFuelAxisFliesTheMissionAtThatFuel) {
   // 40 kg: not enough for the mission.
   const auto& b = s.points[1];
   EXPECT_EQ(b.status, "infeasible");
-  EXPECT_NE(b.reason.find("take-off fuel 40 kg is below the mission's burn"), std::string::npos) << b.reason;
+  EXPECT_NE(b.reason.find("take-off fuel 40 kg is below the mission's burn"), std::string::npos)
+      << b.reason;
   EXPECT_EQ(checkpoint.completed.at(1).status, "infeasible");
 }
 

@@ -71,7 +71,8 @@ std::optional<std::string> ApplySweepAxis(doc::Mission& m, const std::string& na
       auto* t = m.mutable_tasks(i);
       switch (t->element_case()) {
         case E::kClimbingFlight:
-          t->mutable_climbing_flight()->set_target_altitude_agl_m(t->climbing_flight().target_altitude_agl_m() + value);
+          t->mutable_climbing_flight()->set_target_altitude_agl_m(
+              t->climbing_flight().target_altitude_agl_m() + value);
           ++shifted;
           break;
         case E::kCruise:
@@ -86,7 +87,8 @@ std::optional<std::string> ApplySweepAxis(doc::Mission& m, const std::string& na
           // A step down between en-route levels moves with them; a descent to the hover or
           // landing height (followed by anything but forward flight) keeps its target.
           if (i + 1 < m.tasks_size() && ForwardFlight(m.tasks(i + 1).element_case())) {
-            t->mutable_descent()->set_target_altitude_agl_m(t->descent().target_altitude_agl_m() + value);
+            t->mutable_descent()->set_target_altitude_agl_m(t->descent().target_altitude_agl_m() +
+                                                            value);
             ++shifted;
           }
           break;
@@ -106,7 +108,8 @@ std::optional<std::string> ApplySweepAxis(doc::Mission& m, const std::string& na
       t->mutable_cruise()->set_airspeed_m_per_s(value * units::kMetresPerSecondPerKnot);
       ++cruises;
     }
-    if (cruises == 0) return "the mission has no cruise element whose airspeed the axis could replace";
+    if (cruises == 0)
+      return "the mission has no cruise element whose airspeed the axis could replace";
   } else {
     return "an axis name (" + SweepAxisNames() + ")";
   }

@@ -37,7 +37,8 @@ std::vector<double> ExpandSweepGrid(double min, double step, double max, std::si
 /// Applies `value` of axis `name` to `mission` (a document axis; takeoff_fuel_kg changes nothing
 /// here). Returns why the axis cannot apply to this mission (e.g. cruise_airspeed_kt on a mission
 /// without a cruise element), or nullopt when it applied.
-std::optional<std::string> ApplySweepAxis(doc::Mission& mission, const std::string& name, double value);
+std::optional<std::string> ApplySweepAxis(doc::Mission& mission, const std::string& name,
+                                          double value);
 
 /// The mission as a document text (first line `# proto-message: hector.doc.Mission`).
 std::string MissionDocumentText(const doc::Mission& mission);
