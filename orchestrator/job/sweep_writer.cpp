@@ -33,6 +33,11 @@ std::set<std::string> DataSets(const SweepResult& s) {
   return sets;
 }
 
+/// Axis names that are also names of mission totals (the totals keep the plain name).
+bool IsTotalName(const std::string& axis) {
+  return axis == "takeoff_fuel_kg" || axis == "reserve_kg";
+}
+
 std::string Quote(const std::string& text) {
   std::string out = "\"";
   for (char c : text) {
@@ -57,8 +62,11 @@ std::string WriteSweepJson(const StudyResult& result) {
     Json q;
     q["index"] = p.index;
     q["label"] = SweepPointLabel(s.axes, p.values);
-    for (std::size_t k = 0; k < s.axes.size() && k < p.values.size(); ++k)
-      q[s.axes[k]] = p.values[k];
+    q["values"] = Json::object();
+    for (std::size_t k = 0; k < s.axes.size() && k < p.values.size(); ++k) {
+      q["values"][s.axes[k]] = p.values[k];
+      if (!IsTotalName(s.axes[k])) q[s.axes[k]] = p.values[k];  // else the total of that name
+    }
     q["status"] = p.status;
     q["reason"] = p.reason;
     q["iterations"] = p.iterations;
@@ -108,7 +116,7 @@ std::string WriteSweepCsv(const StudyResult& result) {
   const auto sets = DataSets(s);
   std::ostringstream csv;
   csv << "index";
-  for (const auto& a : s.axes) csv << "," << a;
+  for (const auto& a : s.axes) csv << "," << (IsTotalName(a) ? "axis_" + a : a);
   csv << ",status,iterations,fuel_burn_kg,takeoff_fuel_kg,reserve_kg,takeoff_mass_kg,time_s,range_"
          "km,"
          "co2_kg,h2o_kg";

@@ -8,15 +8,20 @@
 
 namespace hector::job {
 
-/// {"study", "study_kind", "mission", "axes": [names], "points": [{"index", "label", <axis name>:
-/// value..., "status", "reason", "iterations", "fuel_burn_kg", "takeoff_fuel_kg", "reserve_kg",
+/// {"study", "study_kind", "mission", "axes": [names], "points": [{"index", "label", "values":
+/// {<axis name>: value...}, <axis name>: value..., "status", "reason", "iterations",
+/// "fuel_burn_kg", "takeoff_fuel_kg", "reserve_kg",
 /// "takeoff_mass_kg", "time_s", "range_km", "co2_kg", "h2o_kg", "nox_kg": {data set: kg},
-/// "p_mean_hp", "wf_mean_kg_per_s"}...], "converged_points", "provenance": {...}} as text
+/// "p_mean_hp", "wf_mean_kg_per_s"}...], "converged_points", "provenance": {...}} as text. The
+/// axes takeoff_fuel_kg and reserve_kg share their names with mission totals: at the top level of
+/// a point those keys are the totals (equal to the axis value for a flown point), the axis value
+/// is in "values".
 /// (2-space indent, doubles in shortest round-trip form). Throws std::invalid_argument when the
 /// result is not a sweep.
 std::string WriteSweepJson(const StudyResult& result);
 
-/// A header row, then one row per point: index, the axis values (one column per axis), status,
+/// A header row, then one row per point: index, the axis values (one column per axis, named
+/// axis_<name> for takeoff_fuel_kg and reserve_kg, whose plain names are the totals), status,
 /// iterations, the totals (NOx one column per data set, nox_<set>_kg) and the reason (quoted).
 std::string WriteSweepCsv(const StudyResult& result);
 

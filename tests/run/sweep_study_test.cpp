@@ -18,7 +18,10 @@
 #include <sstream>
 
 #include "hector/common/units.hpp"
+#include "hector/config/document.hpp"
+#include "hector/config/sweep.hpp"
 #include "hector/mission/study_loader.hpp"
+#include "hector/proto/mission.pb.h"
 #include "mission_job.hpp"
 #include "process.hpp"
 #include "study_job.hpp"
@@ -188,6 +191,59 @@ TEST(SweepDocument, HectorValidateReportsTheSameErrors) {
       {test::BinPath("hector"), "validate", SourcePath("data/studies/patm-sweep.textproto")});
   EXPECT_EQ(good.exit_code, 0) << good.err;
   EXPECT_NE(good.out.find("ok (hector.doc.SweepStudy)"), std::string::npos) << good.out;
+}
+
+TEST(SweepDocument, WhatEachAxisChangesInTheMission) {
+  auto loaded = config::LoadDocument(Patm());
+  ASSERT_TRUE(loaded.ok());
+  const auto& base = dynamic_cast<const doc::Mission&>(*loaded.message);
+  using E = doc::TaskElement::ElementCase;
+  doc::Mission m = base;
+  ASSERT_FALSE(config::ApplySweepAxis(m, "altitude_offset_m", 100.0).has_value());
+  for (int i = 0; i < m.tasks_size(); ++i) {
+    const auto& a = base.tasks(i);
+    const auto& b = m.tasks(i);
+    SCOPED_TRACE(a.label());
+    switch (a.element_case()) {
+      case E::kClimbingFlight:
+        EXPECT_EQ(b.climbing_flight().target_altitude_agl_m(),
+                  a.climbing_flight().target_altitude_agl_m() + 100.0);
+        break;
+      case E::kCruise:
+        EXPECT_EQ(b.cruise().altitude_agl_m(), a.cruise().altitude_agl_m() + 100.0);
+        EXPECT_EQ(b.cruise().airspeed_m_per_s(), a.cruise().airspeed_m_per_s());
+        break;
+      default:  // descents to the 3 m hover, hovers, vertical climbs: as written
+        EXPECT_EQ(b.SerializeAsString(), a.SerializeAsString());
+    }
+  }
+  m = base;
+  ASSERT_FALSE(config::ApplySweepAxis(m, "cruise_airspeed_kt", 100.0).has_value());
+  int cruises = 0;
+  for (int i = 0; i < m.tasks_size(); ++i) {
+    if (m.tasks(i).element_case() != E::kCruise) {
+      EXPECT_EQ(m.tasks(i).SerializeAsString(), base.tasks(i).SerializeAsString());
+      continue;
+    }
+    ++cruises;
+    EXPECT_EQ(m.tasks(i).cruise().airspeed_m_per_s(), 100.0 * units::kMetresPerSecondPerKnot);
+  }
+  EXPECT_EQ(cruises, 3);
+  m = base;
+  ASSERT_FALSE(config::ApplySweepAxis(m, "payload_kg", 55.0).has_value());
+  ASSERT_FALSE(config::ApplySweepAxis(m, "isa_dev_K", -7.0).has_value());
+  ASSERT_FALSE(config::ApplySweepAxis(m, "reserve_kg", 12.0).has_value());
+  ASSERT_FALSE(config::ApplySweepAxis(m, "takeoff_fuel_kg", 70.0).has_value());  // a run option
+  EXPECT_EQ(m.initial_payload_kg(), 55.0);
+  EXPECT_EQ(m.ambient().isa_deviation_k(), -7.0);
+  EXPECT_EQ(m.reserve().fixed_kg(), 12.0);
+  m.set_initial_payload_kg(base.initial_payload_kg());
+  m.mutable_ambient()->set_isa_deviation_k(base.ambient().isa_deviation_k());
+  m.mutable_reserve()->set_fixed_kg(base.reserve().fixed_kg());
+  EXPECT_EQ(m.SerializeAsString(), base.SerializeAsString());
+  EXPECT_EQ(config::ApplySweepAxis(m, "payload", 1.0).value_or(""),
+            "an axis name (payload_kg, takeoff_fuel_kg, reserve_kg, isa_dev_K, altitude_offset_m, "
+            "cruise_airspeed_kt)");
 }
 
 // ---------------------------------------------------------------------------------- the codec
@@ -548,6 +604,11 @@ TEST(SweepRun, TheTakeoffFuelAxisFliesTheMissionAtThatFuel) {
   EXPECT_NE(b.reason.find("take-off fuel 40 kg is below the mission's burn"), std::string::npos)
       << b.reason;
   EXPECT_EQ(checkpoint.completed.at(1).status, "infeasible");
+  // The axis shares its name with a total: the writers keep both.
+  const auto json = nlohmann::json::parse(WriteSweepJson(result));
+  EXPECT_EQ(json["points"][1]["values"]["takeoff_fuel_kg"].get<double>(), 40.0);
+  EXPECT_EQ(json["points"][0]["takeoff_fuel_kg"].get<double>(), a.takeoff_fuel_kg);
+  EXPECT_EQ(WriteSweepCsv(result).rfind("index,axis_takeoff_fuel_kg,status,", 0), 0u);
 }
 
 }  // namespace
