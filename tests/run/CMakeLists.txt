@@ -32,3 +32,7 @@ add_dependencies(study_service_test hector hector-trim hector-engine hector-orch
 hector_gtest(sweep_study_test unit TIMEOUT 240 SOURCES sweep_study_test.cpp
              LIBS hector_mission_job nlohmann_json::nlohmann_json)
 add_dependencies(sweep_study_test hector)
+hector_gtest(sweep_service_test integration DOMAIN 17 LOCK TIMEOUT 600
+             SOURCES sweep_service_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(sweep_service_test hector hector-trim hector-engine hector-emissions
+                 hector-orchestrator)
