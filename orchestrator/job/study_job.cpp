@@ -146,13 +146,6 @@ void RunPayloadRangeKind(const LoadedStudy& study, const mission::MissionPorts& 
   }
 }
 
-// -------------------------------------------------------------------------------- sweep study
-void LoadSweepKind(const std::string& /*name*/, const std::string& /*text*/,
-                   const detail::BundledModels& /*models*/, LoadedStudy& /*study*/) {
-  // Loaded by detail::LoadSweep from the whole bundle (its mission and combustors): StudyKind::
-  // load_bundle.
-}
-
 /// The study kinds: header kind, document type, whether the emissions model is needed, the
 /// aircraft the document names (validating it), the base mission it names (nullptr: the kind
 /// bundles no mission), its loader and its run.
@@ -162,9 +155,10 @@ struct StudyKind {
   bool needs_emissions;
   std::string (*aircraft_of)(const std::string& name, const std::string& text);
   std::string (*mission_of)(const std::string& name, const std::string& text);
+  /// Loads from the study document alone (nullptr: load_bundle).
   void (*load)(const std::string& name, const std::string& text, const detail::BundledModels& models,
                LoadedStudy& study);
-  /// Kinds that load from the whole bundle (a sweep: its mission and combustors); nullptr: load.
+  /// Loads from the whole bundle (a sweep: its mission and combustors; nullptr: load).
   void (*load_bundle)(const doc::MissionBundle& bundle, const detail::BundledModels& models,
                       LoadedStudy& study);
   void (*run)(const LoadedStudy& study, const mission::MissionPorts& ports,
@@ -180,7 +174,7 @@ const std::vector<StudyKind>& StudyKinds() {
        LoadPayloadRange, nullptr, RunPayloadRangeKind},
       // Mission totals include NOx: the points run the emissions model.
       {kSweepStudyKind, "hector.doc.SweepStudy", true, detail::SweepAircraftOf, detail::SweepMissionOf,
-       LoadSweepKind, detail::LoadSweep, detail::RunSweep},
+       nullptr, detail::LoadSweep, detail::RunSweep},
   };
   return kKinds;
 }
