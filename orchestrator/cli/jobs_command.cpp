@@ -240,6 +240,7 @@ CLI::App* JobOption(CLI::App* cmd, JobArgs& a) {
 int WriteStudyResult(const ResultPaths& paths, const job::LoadedStudy& loaded, const job::StudyResult& result) {
   if (loaded.kind == job::kPerformanceStudyKind) return WritePerformanceResult(paths, loaded, result);
   if (loaded.kind == job::kPayloadRangeStudyKind) return WritePayloadRangeResult(paths, loaded, result);
+  if (loaded.kind == job::kSweepStudyKind) return WriteSweepResult(paths, loaded, result);
   throw std::runtime_error("no result writer for study kind " + loaded.kind);
 }
 

@@ -28,6 +28,7 @@ int Main(int argc, char** argv) {
   cli::AddPerformanceCommand(app, flags, run);
   cli::AddPayloadRangeCommand(app, flags, run);
   cli::AddJobCommands(app, flags, run);
+  cli::AddSweepCommand(app, flags, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

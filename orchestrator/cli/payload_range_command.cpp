@@ -403,6 +403,8 @@ int Run(const PayloadRangeArgs& args, const dds::CommonFlags& flags) {
                                 {kName, args.in_process, args.services, args.replicas, args.timeout_s,
                                  args.quiet, run_id},
                                 flags);
+  } catch (const Interrupted&) {
+    throw;  // exit 130, the job cancelled
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: %s\n", kName, e.what());
     return kExitInvalid;

@@ -305,6 +305,8 @@ int Run(const PerformanceArgs& args, const dds::CommonFlags& flags) {
                                 {"hector performance", args.in_process, args.services, args.replicas,
                                  args.timeout_s, args.quiet, run_id},
                                 flags);
+  } catch (const Interrupted&) {
+    throw;  // exit 130, the job cancelled
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hector performance: %s\n", e.what());
     return kExitInvalid;

@@ -27,5 +27,6 @@ int WriteStudyResult(const ResultPaths& paths, const job::LoadedStudy& loaded, c
 // Per kind (in the command files that own them).
 int WritePerformanceResult(const ResultPaths& paths, const job::LoadedStudy& loaded, const job::StudyResult& result);
 int WritePayloadRangeResult(const ResultPaths& paths, const job::LoadedStudy& loaded, const job::StudyResult& result);
+int WriteSweepResult(const ResultPaths& paths, const job::LoadedStudy& loaded, const job::StudyResult& result);
 
 }  // namespace hector::cli

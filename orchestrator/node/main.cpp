@@ -10,6 +10,8 @@
 #include <cstdio>
 #include <functional>
 #include <memory>
+#include <mutex>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -46,6 +48,23 @@ struct Settings {
   std::string state_dir;
   double grace_period_s = 20.0;
   orchestrator::JobServerOptions jobs;
+};
+
+/// A study's points kept in the job store as they complete (a restart resumes after the last one;
+/// `hector results JOB --point N` serves each), each announced on hector/v2/job/point.
+class JobCheckpoint final : public job::StudyCheckpoint {
+ public:
+  JobCheckpoint(orchestrator::JobContext& context, std::uint64_t total) : context_(context), total_(total) {}
+  std::optional<std::string> Stored(std::uint64_t index) override { return context_.stored_point(index); }
+  void Completed(const job::StudyPoint& p) override {
+    std::lock_guard lock(mutex_);
+    context_.completed_point(p.index, total_, p.label, p.status, p.fuel_burn_kg, p.result);
+  }
+
+ private:
+  orchestrator::JobContext& context_;
+  std::uint64_t total_;
+  std::mutex mutex_;
 };
 
 /// Runs one bundle through the DDS ports.
@@ -201,16 +220,19 @@ class Executor final : public orchestrator::JobExecutor {
                                     std::chrono::steady_clock::time_point started) {
     auto study = job::LoadStudy(bundle);
     for (const auto& d : study.documents) holder_.Add(d.kind, d.name, d.text);
-    if (study.needs_emissions) {
-      throw std::logic_error("study kind " + study.kind + ": the emissions port is not wired yet");
-    }
     const auto po = PortOptions(context);
     ports::DdsTrimPort trim(participant_, study.aircraft_ref, study.aircraft->power.engine_count, po);
     ports::DdsEnginePort engine(participant_, study.engine_ref, po);
+    // A study that runs the emissions model (a sweep's missions): the port of the mission path.
+    std::optional<ports::DdsEmissionsPort> emissions;
+    if (study.needs_emissions) emissions.emplace(participant_, study.combustor_refs, po);
     // Power available travels on its own topic pair (hector/v1/engine/rating/*), its own client.
-    RequireReplicas({{"trim", [&](Ms w) { return trim.client().WaitForReplicas(1, w); }},
-                     {"engine", [&](Ms w) { return engine.client().WaitForReplicas(1, w); }},
-                     {"engine(rating)", [&](Ms w) { return engine.rating_client().WaitForReplicas(1, w); }}});
+    std::vector<std::pair<std::string, std::function<bool(Ms)>>> needed = {
+        {"trim", [&](Ms w) { return trim.client().WaitForReplicas(1, w); }},
+        {"engine", [&](Ms w) { return engine.client().WaitForReplicas(1, w); }},
+        {"engine(rating)", [&](Ms w) { return engine.rating_client().WaitForReplicas(1, w); }}};
+    if (emissions) needed.push_back({"emissions", [&](Ms w) { return emissions->client().WaitForReplicas(1, w); }});
+    RequireReplicas(needed);
     const auto begun = std::chrono::steady_clock::now();
     auto on_progress = [&](int done, int total) {
       const double elapsed =
@@ -219,16 +241,22 @@ class Executor final : public orchestrator::JobExecutor {
                        job::DescribeStudyProgress(study, done, total, trim.counters().points, elapsed));
     };
     on_progress(0, study.task_count);
-    auto result = job::RunStudy(study, {&trim, &engine, nullptr}, on_progress, context.cancel);
+    JobCheckpoint checkpoint(context, static_cast<std::uint64_t>(study.task_count));
+    auto result = job::RunStudy(study, {&trim, &engine, emissions ? &*emissions : nullptr}, on_progress,
+                                context.cancel, &checkpoint);
     auto& prov = result.provenance;
     prov.strings["orchestrator"] = instance_;
     prov.strings["job"] = context.job;
     prov.strings["services"] = "dds";
     for (auto& r : trim.records()) prov.services.push_back(r);
     for (auto& r : engine.records()) prov.services.push_back(r);
+    if (emissions) {
+      for (auto& r : emissions->records()) prov.services.push_back(r);
+    }
     prov.numbers["resent_requests"] =
         static_cast<double>(trim.client().counters().resent + engine.client().counters().resent +
-                            engine.rating_client().counters().resent);
+                            engine.rating_client().counters().resent +
+                            (emissions ? emissions->client().counters().resent : 0));
     prov.numbers["orchestrator_wall_time_s"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     orchestrator::JobOutcome out;
