@@ -103,7 +103,7 @@ TEST(Topic, HzOfFourHeartbeatsIsAboutFourHertz) {
   std::printf("[ measured ] topic hz: %.3f Hz over %d periods\n", rate, last["window"].get<int>());
 }
 
-TEST(Topic, ListShowsTheV1TopicsOfTheServicesWithTheirTypes) {
+TEST(Topic, ListShowsTheTopicsOfTheServicesWithTheirTypes) {
   Fleet fleet("list");
   ASSERT_TRUE(fleet.AllReadyWithin(15s));
   const std::map<std::string, std::string> expected = {
@@ -144,7 +144,8 @@ TEST(Topic, ListShowsTheV1TopicsOfTheServicesWithTheirTypes) {
     EXPECT_EQ(topics[name]["partitions"], nlohmann::json::array({fleet.ns})) << name;
   }
   for (const auto& [name, t] : topics) {
-    EXPECT_EQ(name.rfind("hector/v1/", 0), 0u) << name;
+    // v1 service topics; the orchestrator's job protocol is v2 (issue 15).
+    EXPECT_TRUE(name.rfind("hector/v1/", 0) == 0 || name.rfind("hector/v2/job/", 0) == 0) << name;
   }
   EXPECT_EQ(topics["hector/v1/node/status"]["writers"], 4) << j.dump(2);
   EXPECT_GE(topics["hector/v1/trim/request"]["readers"], 1) << j.dump(2);

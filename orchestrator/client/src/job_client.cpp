@@ -1,5 +1,6 @@
 #include "hector/client/job_client.hpp"
 
+#include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -70,11 +71,11 @@ template <class T, class PubSub>
 class Reader final : public fdds::DataReaderListener {
  public:
   Reader(dds::Participant& participant, const std::string& topic, const char* profile,
-         std::function<void(T&&)> on_sample)
-      : participant_(participant), on_sample_(std::move(on_sample)) {
+         std::function<void(T&&)> on_sample, std::function<void(int)> on_matched = {})
+      : participant_(participant), on_sample_(std::move(on_sample)), on_matched_(std::move(on_matched)) {
     auto* t = participant_.GetTopic(topic, fdds::TypeSupport(new PubSub()));
-    reader_ = participant_.subscriber()->create_datareader_with_profile(t, profile, this,
-                                                                        fdds::StatusMask::data_available());
+    reader_ = participant_.subscriber()->create_datareader_with_profile(
+        t, profile, this, fdds::StatusMask::data_available() << fdds::StatusMask::subscription_matched());
     if (reader_ == nullptr) throw std::runtime_error("cannot create a reader of " + topic + " (" + profile + ")");
   }
   ~Reader() override {
@@ -89,10 +90,14 @@ class Reader final : public fdds::DataReaderListener {
       if (info.valid_data) on_sample_(std::move(sample));
     }
   }
+  void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& status) override {
+    if (on_matched_) on_matched_(status.current_count);
+  }
 
  private:
   dds::Participant& participant_;
   std::function<void(T&&)> on_sample_;
+  std::function<void(int)> on_matched_;
   fdds::DataReader* reader_ = nullptr;
 };
 
@@ -126,6 +131,7 @@ struct JobClient::Impl {
   std::map<std::string, std::pair<std::uint64_t, v2::JobProgress>> latest;  // job -> (seq, sample)
   std::deque<v2::JobPointEvent> points;
   std::uint64_t seq = 0;
+  int progress_writers = 0;  // orchestrators' progress writers matched
   std::unique_ptr<Reader<v2::JobProgress, v2::JobProgressPubSubType>> progress_reader;
   std::unique_ptr<Reader<v2::JobPointEvent, v2::JobPointEventPubSubType>> point_reader;
 
@@ -142,7 +148,15 @@ struct JobClient::Impl {
         participant, dds::topics::kJobProgress, dds::kJobProgressReaderProfile, [this](v2::JobProgress&& s) {
           {
             std::lock_guard lock(mutex);
-            latest[s.job()] = {++seq, std::move(s)};
+            std::string key = s.job();  // before the sample moves into the map
+            latest[key] = {++seq, std::move(s)};
+          }
+          cv.notify_all();
+        },
+        [this](int writers) {
+          {
+            std::lock_guard lock(mutex);
+            progress_writers = writers;
           }
           cv.notify_all();
         });
@@ -214,6 +228,15 @@ JobStatus JobClient::Submit(const std::string& bundle, int priority, std::string
     throw JobError("kUnavailable", "no hector-orchestrator answered in namespace '" +
                                        impl_->participant.options().namespace_name + "' within " +
                                        std::to_string(impl_->options.orchestrator_wait.count() / 1000) + " s");
+  }
+  {
+    // Every orchestrator's progress writer matched before the job exists, so a watch of a short
+    // job sees its progress, not only its end (bounded: a late match only loses intermediate
+    // progress, never the state).
+    std::unique_lock lock(impl_->mutex);
+    impl_->cv.wait_for(lock, std::chrono::seconds(2), [&] {
+      return impl_->progress_writers >= static_cast<int>(orchestrators.size());
+    });
   }
   // Start at a different orchestrator per submission, so submits spread.
   const auto start = std::hash<std::string>{}(submission_id) % orchestrators.size();
