@@ -34,6 +34,7 @@ struct JobArgs {
   int max_iterations = 20;
   ResultPaths paths;
   long long point = -1;
+  std::string orchestrator;
 };
 
 std::unique_ptr<dds::Participant> MakeParticipant(const dds::CommonFlags& flags) {
@@ -93,7 +94,8 @@ int Submit(const JobArgs& args, const dds::CommonFlags& flags) {
   auto participant = MakeParticipant(flags);
   client::JobClient jobs(*participant);
   return Guard("submit", [&] {
-    const auto s = jobs.Submit(bytes, args.priority, settings.run_id);
+    const auto s = jobs.Submit(bytes, args.priority, settings.run_id, args.orchestrator);
+    for (const auto& r : jobs.refusals()) std::fprintf(stderr, "hector submit: refused by %s\n", r.c_str());
     if (args.json) {
       Json j;
       j["job"] = s.job;
@@ -250,6 +252,8 @@ void AddJobCommands(CLI::App& app, const dds::CommonFlags& flags, std::function<
   submit->add_option("FILE", args->file, "mission, performance, payload-range or sweep document")->required();
   submit->add_option("--priority", args->priority, "higher runs first")->capture_default_str();
   submit->add_flag("--json", args->json, "print {job, orchestrator, state}");
+  submit->add_option("--orchestrator", args->orchestrator,
+                     "the orchestrator (instance id) to try first; a full or stopping one passes it on");
   submit->add_option("--schedule", args->schedule, "missions: sequential | parallel")
       ->check(CLI::IsMember({"sequential", "parallel"}))
       ->capture_default_str();

@@ -77,7 +77,7 @@ TEST(JobStore, RoundTripWithTransitionsProgressAndResultBytes) {
   const auto j = s.Find(id);
   ASSERT_TRUE(j);
   EXPECT_EQ(j->state, JobState::kSucceeded);
-  EXPECT_EQ(j->points_done, 3u);
+  EXPECT_EQ(j->points_done, 12u) << "a succeeded job has done all its points (its last progress was 3/12)";
   EXPECT_EQ(j->points_total, 12u);
   EXPECT_EQ(s.Bundle(*j), bundle);
   EXPECT_EQ(s.Result(*j).value_or(""), result);

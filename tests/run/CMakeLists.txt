@@ -1,6 +1,9 @@
 # The mission job through the orchestrator: command handler (unit), `hector run` through spawned
 # services against --in-process (integration), PATM and LEM (validation).
 hector_gtest(job_server_test unit SOURCES job_server_test.cpp LIBS hector_orchestrator_node)
+hector_gtest(job_service_test integration DOMAIN 18 LOCK TIMEOUT 900
+             SOURCES job_service_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(job_service_test hector hector-trim hector-engine hector-emissions hector-orchestrator)
 hector_gtest(run_service_test integration DOMAIN 14 LOCK TIMEOUT 600
              SOURCES run_service_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(run_service_test hector hector-trim hector-engine hector-emissions

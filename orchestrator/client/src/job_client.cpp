@@ -12,6 +12,8 @@
 #include <deque>
 #include <map>
 #include <mutex>
+#include <set>
+#include <thread>
 
 #include "hector/common/identity.hpp"
 #include "hector/common/sha256.hpp"
@@ -132,8 +134,11 @@ struct JobClient::Impl {
   std::deque<v2::JobPointEvent> points;
   std::uint64_t seq = 0;
   int progress_writers = 0;  // orchestrators' progress writers matched
+  std::vector<std::string> refusals;
   std::unique_ptr<Reader<v2::JobProgress, v2::JobProgressPubSubType>> progress_reader;
   std::unique_ptr<Reader<v2::JobPointEvent, v2::JobPointEventPubSubType>> point_reader;
+
+  std::chrono::steady_clock::time_point created = std::chrono::steady_clock::now();
 
   Impl(dds::Participant& p, JobClientOptions o) : participant(p), options(o) {
     dds::ClientOptions co;
@@ -214,16 +219,29 @@ JobClient::JobClient(dds::Participant& participant, JobClientOptions options)
 
 JobClient::~JobClient() = default;
 
-std::vector<std::string> JobClient::Orchestrators(std::chrono::milliseconds wait) {
-  impl_->client->WaitForReplicas(1, wait);
-  auto ready = impl_->client->ReadyReplicas();
+std::vector<std::string> JobClient::Orchestrators(std::chrono::milliseconds wait,
+                                                  std::chrono::milliseconds settle) {
+  auto& c = *impl_->client;
+  c.WaitForReplicas(1, wait);
+  const auto until = std::chrono::steady_clock::now() + settle;
+  while (std::chrono::steady_clock::now() < until) {
+    const bool all_ready = c.ReadyReplicas().size() == c.LiveReplicaCount();
+    if (all_ready && std::chrono::steady_clock::now() - impl_->created >= settle) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  auto ready = c.ReadyReplicas();
   std::sort(ready.begin(), ready.end());
   return ready;
 }
 
-JobStatus JobClient::Submit(const std::string& bundle, int priority, std::string submission_id) {
+const std::vector<std::string>& JobClient::refusals() const { return impl_->refusals; }
+
+JobStatus JobClient::Submit(const std::string& bundle, int priority, std::string submission_id,
+                            const std::string& prefer) {
+  impl_->refusals.clear();
   if (submission_id.empty()) submission_id = RandomUuid();
-  auto orchestrators = Orchestrators(impl_->options.orchestrator_wait);
+  auto orchestrators = Orchestrators(impl_->options.orchestrator_wait,
+                                     std::chrono::milliseconds(prefer.empty() ? 0 : 1000));
   if (orchestrators.empty()) {
     throw JobError("kUnavailable", "no hector-orchestrator answered in namespace '" +
                                        impl_->participant.options().namespace_name + "' within " +
@@ -238,27 +256,41 @@ JobStatus JobClient::Submit(const std::string& bundle, int priority, std::string
       return impl_->progress_writers >= static_cast<int>(orchestrators.size());
     });
   }
-  // Start at a different orchestrator per submission, so submits spread.
+  // Start at a different orchestrator per submission, so submits spread; `prefer` first.
   const auto start = std::hash<std::string>{}(submission_id) % orchestrators.size();
   std::rotate(orchestrators.begin(), orchestrators.begin() + static_cast<long>(start), orchestrators.end());
-  std::string refusals;
-  for (const auto& o : orchestrators) {
-    auto c = Command(v2::kJobSubmit);
-    c.submission_id(submission_id);
-    c.priority(priority);
-    c.bundle().assign(bundle.begin(), bundle.end());
-    dds::CallResult<v2::JobCommandReply> r;
-    try {
-      return FromWire(impl_->Call(std::move(c), o, &r).jobs().at(0));
-    } catch (const JobError& e) {
-      const bool busy = r.reply && r.reply->queue_full();
-      const bool stopping = r.status.code == StatusCode::kShuttingDown;
-      // A bad bundle is refused alike everywhere; a full or stopping one: try the next.
-      if (!busy && !stopping && r.reply) throw;
-      refusals += "\n  " + o + ": " + e.what();
-    }
+  if (auto it = std::find(orchestrators.begin(), orchestrators.end(), prefer); it != orchestrators.end()) {
+    std::rotate(orchestrators.begin(), it, it + 1);
   }
-  throw JobError("kUnavailable", "no orchestrator took the job:" + refusals);
+  std::set<std::string> tried;
+  std::string refusals;
+  // Every refusal sends the submit on; when all refused, orchestrators discovered meanwhile get
+  // it too (for up to 2 s).
+  const auto look_until = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+  for (;;) {
+    for (const auto& o : orchestrators) {
+      if (!tried.insert(o).second) continue;
+      auto c = Command(v2::kJobSubmit);
+      c.submission_id(submission_id);
+      c.priority(priority);
+      c.bundle().assign(bundle.begin(), bundle.end());
+      dds::CallResult<v2::JobCommandReply> r;
+      try {
+        return FromWire(impl_->Call(std::move(c), o, &r).jobs().at(0));
+      } catch (const JobError& e) {
+        const bool busy = r.reply && r.reply->queue_full();
+        const bool stopping = r.status.code == StatusCode::kShuttingDown;
+        // A bad bundle is refused alike everywhere; a full or stopping one: try the next.
+        if (!busy && !stopping && r.reply) throw;
+        refusals += "\n  " + o + ": " + e.what();
+        impl_->refusals.push_back(o + ": " + e.what());
+      }
+    }
+    if (std::chrono::steady_clock::now() >= look_until) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    orchestrators = impl_->client->ReadyReplicas();
+  }
+  throw JobError("kBusy", "no orchestrator took the job:" + refusals);
 }
 
 JobStatus JobClient::Status(const std::string& job) {
@@ -267,8 +299,9 @@ JobStatus JobClient::Status(const std::string& job) {
 
 std::vector<JobStatus> JobClient::List() {
   std::vector<JobStatus> out;
-  for (const auto& o : Orchestrators(std::chrono::milliseconds(2000))) {
-    for (const auto& j : impl_->Call(Command(v2::kJobList), o).jobs()) out.push_back(FromWire(j));
+  for (const auto& o : Orchestrators(std::chrono::milliseconds(2000), std::chrono::milliseconds(1500))) {
+    const auto reply = impl_->Call(Command(v2::kJobList), o);  // kept alive: jobs() refers into it
+    for (const auto& j : reply.jobs()) out.push_back(FromWire(j));
   }
   return out;
 }

@@ -366,12 +366,15 @@ JobRecord JobStore::Finish(const std::string& job, JobState final_state, const s
   const std::string sha = Sha256Hex(result);
   PutDocument(db_, sha, result);
   auto r = MoveLocked(job, final_state, message, NowMs());
-  Statement(db_, "UPDATE jobs SET result_sha256 = ?2, failure = ?3 WHERE job = ?1")
+  // A finished job has done all its points (the last progress stored may be throttled).
+  Statement(db_, "UPDATE jobs SET result_sha256 = ?2, failure = ?3, points_done = CASE WHEN ?4 = 'succeeded' "
+                 "THEN points_total ELSE points_done END WHERE job = ?1")
       .Bind(1, job)
       .Bind(2, sha)
       .Bind(3, failure)
+      .Bind(4, std::string(JobStateName(final_state)))
       .Run();
-  r.result_sha256 = sha;
+  r = *FindLocked("job", job);
   r.failure = failure;
   tx.Commit();
   return r;

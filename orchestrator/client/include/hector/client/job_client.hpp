@@ -52,7 +52,8 @@ struct JobEvent {
   double point_fuel_burn_kg = 0.0;
 };
 
-/// A command refused or failed: `code` is the v1 status code name (kBadRequest, kUnavailable…).
+/// A command refused or failed: `code` is the v1 status code name (kBadRequest, kUnavailable,
+/// kTimeout…), or kBusy when every orchestrator refused a submit (full or stopping).
 class JobError : public std::runtime_error {
  public:
   JobError(std::string code, const std::string& message)
@@ -81,13 +82,19 @@ class JobClient {
   JobClient(const JobClient&) = delete;
   JobClient& operator=(const JobClient&) = delete;
 
-  /// Ready orchestrators (their instance ids), waiting up to `wait` for at least one.
-  std::vector<std::string> Orchestrators(std::chrono::milliseconds wait);
+  /// Ready orchestrators (their instance ids), waiting up to `wait` for at least one, then until
+  /// every live one answered and `settle` has passed since this client started (discovery of the
+  /// others takes time), at most `settle` more.
+  std::vector<std::string> Orchestrators(std::chrono::milliseconds wait,
+                                         std::chrono::milliseconds settle = std::chrono::milliseconds(0));
 
   /// Submits a serialized hector.doc.MissionBundle with a fresh submission id (or the given one):
-  /// to each ready orchestrator in turn until one accepts (a full queue or a stopping
-  /// orchestrator: the next). Throws JobError naming every refusal.
-  JobStatus Submit(const std::string& bundle, int priority = 0, std::string submission_id = "");
+  /// to each ready orchestrator in turn, `prefer` first when given and ready, until one accepts (a
+  /// full queue or a stopping orchestrator: the next). Throws JobError naming every refusal;
+  /// `refusals()` lists those of the last submit that succeeded elsewhere.
+  JobStatus Submit(const std::string& bundle, int priority = 0, std::string submission_id = "",
+                   const std::string& prefer = "");
+  const std::vector<std::string>& refusals() const;
 
   JobStatus Status(const std::string& job);
   /// Every job of every ready orchestrator in the namespace (newest first per orchestrator).

@@ -143,6 +143,12 @@ class RequestClient {
     return ready_cv_.wait_for(lock, timeout, [&] { return ReadyCountLocked() >= n; });
   }
 
+  /// Replicas in the live set (ready or still being pinged).
+  std::size_t LiveReplicaCount() const {
+    std::lock_guard lock(mutex_);
+    return replicas_state_.size();
+  }
+
   std::vector<std::string> ReadyReplicas() const {
     std::lock_guard lock(mutex_);
     std::vector<std::string> out;
