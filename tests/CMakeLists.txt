@@ -79,6 +79,10 @@ add_executable(hector-rpc-bench bench/rpc_bench.cpp)
 target_link_libraries(hector-rpc-bench PRIVATE hector_test_support hector_dds)
 hector_target_warnings(hector-rpc-bench)
 add_dependencies(hector-rpc-bench hector-test-echo)
+add_executable(hector-job-bench bench/job_bench.cpp)
+target_link_libraries(hector-job-bench PRIVATE hector_test_support hector_job_client hector_mission_job)
+hector_target_warnings(hector-job-bench)
+add_dependencies(hector-job-bench hector hector-trim hector-engine hector-emissions hector-orchestrator)
 
 # The CMake half of the dependency rule: a core target linking the middleware fails configure.
 add_test(NAME unit.DependencyRule.CMakeRejectsCoreLinkingMiddleware
