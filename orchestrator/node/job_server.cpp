@@ -60,7 +60,7 @@ void JobServer::Announce(const store::JobRecord& record, const std::string& stag
 }
 
 std::vector<store::JobRecord> JobServer::Start() {
-  auto recovered = store_.Recover("interrupted: the orchestrator stopped or crashed while it ran; "
+  auto recovered = store_.Recover("the orchestrator stopped or crashed while it ran; "
                                   "it runs again (a sweep from its last completed point)");
   for (const auto& r : recovered) spdlog::info("job {}: recovered, queued again", r.job);
   ApplyRetention();
