@@ -237,6 +237,32 @@ TEST(JobService, AKilledOrchestratorRestartedOnItsStoreFinishesTheJobBitForBit) 
   EXPECT_NE(ReadText(bus.dir + "/orch-a-1.log").find("recovered, queued again"), std::string::npos);
 }
 
+TEST(JobService, SigtermPutsTheRunningSweepBackAndTheRestartCompletesIt) {
+  Bus bus(1);
+  bus.StartOrchestrator("orch-a", {"--grace-period", "1"});
+  ASSERT_TRUE(bus.OrchestratorsReady({"orch-a"}));
+  const std::string job = bus.Submit(SourcePath("data/studies/patm-sweep.textproto"));
+  ASSERT_TRUE(bus.WaitRunning(job, 0));
+  std::this_thread::sleep_for(1s);
+  auto& orch = bus.orchestrators.at("orch-a");
+  orch.Signal(SIGTERM);
+  const auto code = orch.WaitFor(30s);
+  ASSERT_TRUE(code.has_value()) << "the orchestrator exits within its grace period and a point boundary";
+  EXPECT_EQ(*code, 0);
+  const std::string log = ReadText(bus.dir + "/orch-a-0.log");
+  EXPECT_TRUE(log.find("interrupting it (queued again)") != std::string::npos ||
+              log.find(": succeeded") != std::string::npos)
+      << log;
+  bus.StartOrchestrator("orch-a", {"--grace-period", "1"});
+  auto w = bus.Run({"watch", job, "--timeout", "600"}, 620s);
+  EXPECT_EQ(w.exit_code, 0) << w.err << w.out;
+  const std::string out = bus.dir + "/sweep.json";
+  ASSERT_EQ(bus.Run({"results", job, "--json", out, "--quiet"}).exit_code, 0);
+  auto sweep = ReadJson(out);
+  ASSERT_EQ(sweep["points"].size(), 12u);
+  for (const auto& p : sweep["points"]) EXPECT_EQ(p["status"], "converged") << p.dump();
+}
+
 TEST(JobService, CancelOfARunningMissionEndsCancelledWithoutAResult) {
   Bus bus(1);
   bus.StartOrchestrator("orch-a");
