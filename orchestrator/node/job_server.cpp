@@ -270,13 +270,17 @@ Status JobServer::Handle(const v2::JobCommand& command, v2::JobCommandReply& rep
         return {StatusCode::kBadRequest, std::string("submit refused: ") + e.what()};
       }
       try {
-        auto out = store_.Submit(command.submission_id(), d.kind, d.name, command.priority(), bundle,
-                                 options_.max_queued);
-        one(out.job);
-        if (out.created) {
-          Announce(out.job, "queued");
-          cv_.notify_all();
+        store::SubmitOutcome out;
+        {
+          // Under the lock workers take jobs with: "queued" is announced before any worker can
+          // announce "running" (the progress topic keeps the last state of each job).
+          std::lock_guard lock(mutex_);
+          out = store_.Submit(command.submission_id(), d.kind, d.name, command.priority(), bundle,
+                              options_.max_queued);
+          if (out.created) Announce(out.job, "queued");
         }
+        one(out.job);
+        if (out.created) cv_.notify_all();
         return {StatusCode::kOk, out.created ? "queued" : "already submitted"};
       } catch (const store::QueueFull& e) {
         reply.queue_full(true);
