@@ -471,17 +471,7 @@ void AddPayloadRangeCommand(CLI::App& app, const dds::CommonFlags& flags,
   cmd->add_option("--csv", args->csv_path, "write one row per point as CSV");
   cmd->add_option("--plots", args->plots_dir, "write the payload-range diagram (gnuplot SVG) here");
   cmd->add_option("--missions", args->missions_dir, "write each point's mission document here");
-  cmd->add_flag("--in-process", args->in_process, "run the models here (no DDS participant)");
-  cmd->add_option("--services", args->services,
-                  "auto (use a complete ready set, else start a private one) | private | existing")
-      ->check(CLI::IsMember({"auto", "private", "existing"}))
-      ->capture_default_str();
-  cmd->add_option("--replicas", args->replicas, "replicas of each service in a private set")
-      ->check(CLI::Range(1, 8))
-      ->capture_default_str();
-  cmd->add_option("--timeout", args->timeout_s, "seconds for the whole study through the services")
-      ->capture_default_str();
-  cmd->add_flag("--quiet", args->quiet, "no progress line on stderr");
+  AddWhereFlags(cmd, args->in_process, args->services, args->replicas, args->timeout_s, args->quiet, "study");
   cmd->callback([&run, &flags, args] { run = [&flags, args] { return Run(*args, flags); }; });
 }
 

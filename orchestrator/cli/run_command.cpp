@@ -20,6 +20,7 @@
 #include "hector/proto/mission.pb.h"
 #include "orchestrator_session.hpp"
 #include "result_writers.hpp"
+#include "study_session.hpp"
 
 namespace hector::cli {
 
@@ -173,11 +174,7 @@ void AddRunCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<i
   cmd->add_option("--schedule", args->schedule, "sequential | parallel")
       ->check(CLI::IsMember({"sequential", "parallel"}))
       ->capture_default_str();
-  cmd->add_flag("--in-process", args->in_process, "run the models here (no DDS participant)");
-  cmd->add_option("--services", args->services,
-                  "auto (use a complete ready set, else start a private one) | private | existing")
-      ->check(CLI::IsMember({"auto", "private", "existing"}))
-      ->capture_default_str();
+  AddWhereFlags(cmd, args->in_process, args->services, args->replicas, args->timeout_s, args->quiet, "run");
   cmd->add_option("--json", args->json_path, "write the result document (JSON)");
   cmd->add_option("--csv", args->csv_path, "write one row per segment (CSV)");
   cmd->add_option("--plots", args->plots_dir, "write the time-history plots (gnuplot, SVG)");
@@ -187,13 +184,6 @@ void AddRunCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<i
   cmd->add_option("--max-iterations", args->max_iterations, "fuel iterations")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  cmd->add_option("--timeout", args->timeout_s, "seconds for the whole run through the services")
-      ->capture_default_str();
-  cmd->add_option("--replicas", args->replicas,
-                  "replicas of each service in a private set")
-      ->check(CLI::Range(1, 8))
-      ->capture_default_str();
-  cmd->add_flag("--quiet", args->quiet, "no progress line on stderr");
   cmd->callback([&run, &flags, args] { run = [&flags, args] { return Run(*args, flags); }; });
 }
 

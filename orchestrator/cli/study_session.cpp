@@ -10,6 +10,21 @@
 
 namespace hector::cli {
 
+void AddWhereFlags(CLI::App* cmd, bool& in_process, std::string& services, int& replicas, double& timeout_s,
+                   bool& quiet, const std::string& what) {
+  cmd->add_flag("--in-process", in_process, "run the models here (no DDS participant)");
+  cmd->add_option("--services", services,
+                  "auto (use a complete ready set, else start a private one) | private | existing")
+      ->check(CLI::IsMember({"auto", "private", "existing"}))
+      ->capture_default_str();
+  cmd->add_option("--replicas", replicas, "replicas of each service in a private set")
+      ->check(CLI::Range(1, 8))
+      ->capture_default_str();
+  cmd->add_option("--timeout", timeout_s, "seconds for the whole " + what + " through the services")
+      ->capture_default_str();
+  cmd->add_flag("--quiet", quiet, "no progress line on stderr");
+}
+
 job::StudyResult RunStudyWhereAsked(const doc::MissionBundle& bundle, const job::LoadedStudy& loaded,
                                     const StudyRunOptions& o, const dds::CommonFlags& flags) {
   const auto started = std::chrono::steady_clock::now();

@@ -1,4 +1,5 @@
 #pragma once
+#include <CLI/CLI.hpp>
 // What `hector performance` and `hector payload-range` share: a loaded study bundle run in this
 // process on in-process ports, or submitted to hector-orchestrator through the services of
 // --services (trim, engine and an orchestrator make a complete set), with the progress line on
@@ -10,6 +11,11 @@
 #include "study_job.hpp"
 
 namespace hector::cli {
+
+/// The flags of every command that runs a job where missions run: --in-process, --services,
+/// --replicas, --timeout (seconds for `what` through the services), --quiet.
+void AddWhereFlags(CLI::App* cmd, bool& in_process, std::string& services, int& replicas, double& timeout_s,
+                   bool& quiet, const std::string& what);
 
 /// Where and how a study runs (the commands' shared flags).
 struct StudyRunOptions {
