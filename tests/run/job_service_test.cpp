@@ -15,6 +15,7 @@
 #include <regex>
 #include <sstream>
 
+#include "files.hpp"
 #include "process.hpp"
 
 namespace hector::test {
@@ -22,20 +23,6 @@ namespace {
 
 using namespace std::chrono_literals;
 using nlohmann::json;
-
-json ReadJson(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return json::parse(s.str(), nullptr, false);
-}
-
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 /// Services and orchestrators of one test in a namespace of its own.
 struct Bus {

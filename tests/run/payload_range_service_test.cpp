@@ -16,6 +16,7 @@
 #include <set>
 #include <sstream>
 
+#include "files.hpp"
 #include "process.hpp"
 
 namespace hector::test {
@@ -24,15 +25,6 @@ namespace {
 using namespace std::chrono_literals;
 using nlohmann::json;
 namespace fs = std::filesystem;
-
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-json ReadJson(const std::string& path) { return json::parse(ReadText(path)); }
 
 std::string Study() { return SourcePath("tests/run/data/small_payload_range.textproto"); }
 

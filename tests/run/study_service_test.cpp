@@ -16,6 +16,7 @@
 #include <set>
 #include <sstream>
 
+#include "files.hpp"
 #include "process.hpp"
 
 namespace hector::test {
@@ -23,13 +24,6 @@ namespace {
 
 using namespace std::chrono_literals;
 using nlohmann::json;
-
-json ReadJson(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return json::parse(s.str());
-}
 
 std::string Study() { return SourcePath("tests/run/data/small_study.textproto"); }
 

@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "files.hpp"
 #include "process.hpp"
 
 namespace hector::test {
@@ -17,13 +18,6 @@ namespace {
 
 using namespace std::chrono_literals;
 using nlohmann::json;
-
-json ReadJson(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return json::parse(s.str());
-}
 
 TEST(SweepService, PrivateServicesWithTwoReplicasEqualInProcess) {
   const auto dir = MakeTempDir();

@@ -1,0 +1,20 @@
+#pragma once
+// Reading what a test's commands wrote: a text file, and a JSON document (a file that is not JSON
+// yields a discarded value, which the callers' assertions report).
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace hector::test {
+
+inline std::string ReadText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+inline nlohmann::json ReadJson(const std::string& path) { return nlohmann::json::parse(ReadText(path), nullptr, false); }
+
+}  // namespace hector::test
