@@ -250,6 +250,36 @@ TEST(JobService, SigtermPutsTheRunningSweepBackAndTheRestartCompletesIt) {
   for (const auto& p : sweep["points"]) EXPECT_EQ(p["status"], "converged") << p.dump();
 }
 
+TEST(JobService, CtrlCOnHectorRunCancelsItsJob) {
+  Bus bus(1);
+  bus.StartOrchestrator("orch-a");
+  ASSERT_TRUE(bus.OrchestratorsReady({"orch-a"}));
+  SpawnOptions o;
+  o.stdout_path = bus.dir + "/run.out";
+  o.stderr_path = bus.dir + "/run.err";
+  auto run = ChildProcess::Spawn(bus.Cli({"run", SourcePath("data/missions/lem.textproto"), "--services", "existing"}), o);
+  std::string job;
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  while (job.empty() && std::chrono::steady_clock::now() < deadline) {
+    auto list = json::parse(bus.Run({"status", "--json"}).out, nullptr, false);
+    if (!list.is_discarded()) {
+      for (const auto& j : list["jobs"]) {
+        if (j["state"] == "running" && j["points_done"].get<int>() > 10) job = j["job"].get<std::string>();
+      }
+    }
+  }
+  ASSERT_FALSE(job.empty()) << ReadText(bus.dir + "/run.err");
+  run.Signal(SIGINT);
+  const auto code = run.WaitFor(30s);
+  ASSERT_TRUE(code.has_value());
+  EXPECT_EQ(*code, 130) << ReadText(bus.dir + "/run.err");
+  EXPECT_NE(ReadText(bus.dir + "/run.err").find("interrupted: job " + job + " cancelled"), std::string::npos)
+      << ReadText(bus.dir + "/run.err");
+  auto w = bus.Run({"watch", job}, 60s);
+  EXPECT_EQ(w.exit_code, 4) << w.out;
+  EXPECT_EQ(bus.Status(job)["state"], "cancelled");
+}
+
 TEST(JobService, CancelOfARunningMissionEndsCancelledWithoutAResult) {
   Bus bus(1);
   bus.StartOrchestrator("orch-a");
