@@ -8,6 +8,7 @@ target_sources(hector PRIVATE engine_command.cpp)
 target_link_libraries(hector PRIVATE hector_engine_node hector_engine_config)
 target_sources(hector PRIVATE run_command.cpp orchestrator_session.cpp study_session.cpp service_launcher.cpp trim_calibrate_command.cpp performance_command.cpp
   payload_range_command.cpp jobs_command.cpp sweep_command.cpp)
-target_link_libraries(hector PRIVATE hector_mission_job hector_mission_report hector_job_client)
+target_link_libraries(hector PRIVATE hector_mission_job hector_mission_report hector_job_client
+  hector_result_json)
 hector_target_warnings(hector)
 install(TARGETS hector RUNTIME DESTINATION bin)

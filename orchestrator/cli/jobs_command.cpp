@@ -12,6 +12,7 @@
 #include "hector/client/job_client.hpp"
 #include "hector/common/identity.hpp"
 #include "hector/mission/report.hpp"
+#include "hector/results/result_json.hpp"
 #include "mission_job.hpp"
 #include "orchestrator_session.hpp"
 #include "result_writers.hpp"
@@ -41,24 +42,7 @@ std::unique_ptr<dds::Participant> MakeParticipant(const dds::CommonFlags& flags)
   return std::make_unique<dds::Participant>(dds::ToParticipantOptions(flags, "cli", MakeInstanceId("cli", "")));
 }
 
-Json StatusJson(const client::JobStatus& s) {
-  Json j;
-  j["job"] = s.job;
-  j["orchestrator"] = s.orchestrator;
-  j["kind"] = s.kind;
-  j["name"] = s.name;
-  j["state"] = s.state;
-  j["points_done"] = s.points_done;
-  j["points_total"] = s.points_total;
-  j["submitted_at"] = client::IsoUtc(s.submitted_at_ms);
-  j["finished_at"] = s.finished_at_ms ? Json(client::IsoUtc(*s.finished_at_ms)) : Json(nullptr);
-  j["message"] = s.message;
-  j["priority"] = s.priority;
-  j["failure"] = s.failure.empty() ? Json(nullptr) : Json(s.failure);
-  j["has_result"] = s.has_result;
-  j["started_at"] = s.started_at_ms ? Json(client::IsoUtc(*s.started_at_ms)) : Json(nullptr);
-  return j;
-}
+Json StatusJson(const client::JobStatus& s) { return results::JobStatusJson(s); }
 
 /// The exit code of a job's outcome (README "Exit codes").
 int OutcomeCode(const client::JobStatus& s) {
@@ -161,15 +145,7 @@ int Watch(const JobArgs& args, const dds::CommonFlags& flags) {
   return Guard("watch", [&] {
     auto on_event = [&](const client::JobEvent& e) {
       if (args.json) {
-        Json j = StatusJson(e.status);
-        j["event"] = e.point ? "point" : "state";
-        j["stage"] = e.stage;
-        j["iteration"] = e.iteration;
-        if (e.point) {
-          j["point"] = {{"index", e.point_index}, {"label", e.point_label}, {"status", e.point_status},
-                        {"fuel_burn_kg", e.point_fuel_burn_kg}};
-        }
-        std::printf("%s\n", j.dump().c_str());
+        std::printf("%s\n", results::JobEventJson(e).dump().c_str());
       } else if (e.point) {
         std::printf("%s point %llu %s: %s, fuel %.3f kg\n", e.status.job.c_str(),
                     static_cast<unsigned long long>(e.point_index), e.point_label.c_str(), e.point_status.c_str(),

@@ -14,7 +14,6 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "commands.hpp"
@@ -30,6 +29,7 @@
 #include "hector/proto/aircraft.pb.h"
 #include "hector/proto/mission.pb.h"
 #include "hector/proto/study.pb.h"
+#include "hector/results/result_json.hpp"
 #include "hector/trim/aircraft_loader.hpp"
 #include "mission_job.hpp"
 #include "study_session.hpp"
@@ -200,7 +200,6 @@ std::string RebaseMissionDocument(const std::string& text, const std::string& ai
 int Output(const PayloadRangeArgs& args, const job::LoadedStudy& loaded,
            const job::StudyResult& result) {
   const auto& study = *result.payload_range;
-  const auto& rq = loaded.payload_range;
   const std::string aircraft_path = loaded.aircraft_ref.name();
 
   // The missions, as documents `hector run` accepts.
@@ -253,98 +252,21 @@ int Output(const PayloadRangeArgs& args, const job::LoadedStudy& loaded,
       study.max_payload_kg, study.max_range_km, study.message.c_str(), study.missions,
       study.trim_points, study.engine_points, study.wall_time_s);
 
-  nlohmann::ordered_json out;
-  out["mass_model"] = study.mass_model;
-  out["operating_mass_kg"] = study.operating_mass_kg;
-  out["max_takeoff_mass_kg"] = study.max_takeoff_mass_kg;
-  out["usable_fuel_kg"] = study.usable_fuel_kg;
-  out["reserve_kg"] = study.reserve_kg;
-  out["cruise_altitude_m"] = rq.cruise_altitude_agl_m;
-  out["points"] = nlohmann::ordered_json::array();
   std::ostringstream csv;
   csv << "payload_kg,fuel_kg,takeoff_mass_kg,range_km,cruise_speed_kt,fuel_burn_kg,time_s,limited_"
          "by,"
          "corner,converged,secant_iterations,residual,mean_aum_kg,segments\n";
-  const fs::path json_dir =
-      args.json_path.empty() ? fs::path(".") : fs::path(args.json_path).parent_path();
   for (std::size_t i = 0; i < study.points.size(); ++i) {
     const auto& p = study.points[i];
-    nlohmann::ordered_json q = {{"payload_kg", p.payload_kg},
-                                {"fuel_kg", p.fuel_kg},
-                                {"takeoff_mass_kg", p.takeoff_mass_kg},
-                                {"range_km", p.range_km},
-                                {"cruise_speed_kt", p.cruise_speed_kt},
-                                {"climb_speed_kt", p.climb_speed_kt},
-                                {"fuel_burn_kg", p.fuel_burn_kg},
-                                {"time_s", p.time_s},
-                                {"limited_by", p.limited_by},
-                                {"converged", p.converged},
-                                {"corner", p.corner},
-                                {"reason", p.reason},
-                                {"reserve_kg", p.reserve_kg},
-                                {"secant_iterations", p.secant_iterations},
-                                {"residual", p.residual},
-                                {"mean_aum_kg", p.mean_aum_kg},
-                                {"segments", p.segments},
-                                {"trim_points", p.trim_points},
-                                {"engine_points", p.engine_points},
-                                {"wall_time_s", p.wall_time_s}};
-    if (!mission_files[i].empty()) {
-      std::error_code ec;
-      const auto rel = fs::relative(fs::absolute(mission_files[i]), fs::absolute(json_dir), ec);
-      q["mission_file"] = rel.empty() ? mission_files[i] : rel.string();
-    }
-    out["points"].push_back(q);
     csv << p.payload_kg << "," << p.fuel_kg << "," << p.takeoff_mass_kg << "," << p.range_km << ","
         << p.cruise_speed_kt << "," << p.fuel_burn_kg << "," << p.time_s << "," << p.limited_by
         << "," << p.corner << "," << (p.converged ? 1 : 0) << "," << p.secant_iterations << ","
         << p.residual << "," << p.mean_aum_kg << "," << p.segments << "\n";
   }
-  out["max_payload_kg"] = study.max_payload_kg;
-  out["max_range_km"] = study.max_range_km;
-  if (study.fuel_capacity_corner_payload_kg) {
-    out["fuel_capacity_corner_payload_kg"] = *study.fuel_capacity_corner_payload_kg;
-  } else {
-    out["fuel_capacity_corner_payload_kg"] = nullptr;
-  }
-  out["converged"] = study.converged;
-  out["message"] = study.message;
-  const auto& prov = result.provenance;
-  nlohmann::ordered_json pj;
-  pj["hector_version"] =
-      prov.strings.count("hector_version") ? prov.strings.at("hector_version") : "";
-  pj["aircraft"] = aircraft_path;
-  pj["engine"] = loaded.engine_ref.name();
-  pj["services"] = prov.strings.count("services") ? prov.strings.at("services") : "";
-  pj["study"] = result.name;
-  pj["study_kind"] = result.kind;
-  pj["models"] = prov.models;
-  for (const auto& [k, v] : prov.strings) {
-    if (!pj.contains(k)) pj[k] = v;
-  }
-  for (const auto& [k, v] : prov.numbers) pj[k] = v;
-  pj["time_step_s"] = rq.time_step_s;
-  pj["cruise_time_step_s"] = rq.cruise_time_step_s;
-  pj["tolerance"] = rq.tolerance;
-  pj["concurrency"] = rq.concurrency;
-  pj["missions"] = study.missions;
-  pj["trim_points"] = study.trim_points;
-  pj["engine_points"] = study.engine_points;
-  pj["wall_time_s"] = study.wall_time_s;
-  pj["trim_requests"] = prov.trim_counters.requests;
-  pj["engine_requests"] = prov.engine_counters.requests;
-  pj["max_trim_requests_in_flight"] = prov.trim_counters.max_in_flight;
-  pj["service_records"] = nlohmann::ordered_json::array();
-  for (const auto& sr : prov.services) {
-    pj["service_records"].push_back({{"service", sr.service},
-                                     {"instance_id", sr.instance_id},
-                                     {"requests", sr.requests},
-                                     {"points", sr.points}});
-  }
-  out["provenance"] = pj;
   if (!args.json_path.empty()) {
+    const std::string json_dir = fs::path(args.json_path).parent_path().string();
     std::ofstream f(args.json_path);
-    if (!(f << out.dump(2) << "\n")) {
+    if (!(f << results::PayloadRangeResultJson(loaded, result, mission_files, json_dir) << "\n")) {
       std::fprintf(stderr, "%s: cannot write %s\n", kName, args.json_path.c_str());
       return kExitInvalid;
     }

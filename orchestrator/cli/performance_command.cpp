@@ -15,7 +15,6 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "commands.hpp"
@@ -24,6 +23,7 @@
 #include "hector/mission/performance.hpp"
 #include "hector/mission/report.hpp"
 #include "hector/proto/study.pb.h"
+#include "hector/results/result_json.hpp"
 #include "mission_job.hpp"
 #include "study_session.hpp"
 #include "study_job.hpp"
@@ -87,79 +87,6 @@ std::string StudyTextFromFlags(const PerformanceArgs& args, const doc::SpeedGrid
   return "# proto-message: hector.doc.PerformanceStudy\n" + text;
 }
 
-template <typename T>
-void Optional(nlohmann::ordered_json& j, const char* key, const std::optional<T>& v) {
-  if (v) j[key] = *v;
-}
-
-void Reason(nlohmann::ordered_json& j, const char* key, const std::string& v) {
-  if (!v.empty()) j[key] = v;
-}
-
-nlohmann::ordered_json CurveJson(const mission::PerformanceCurve& c) {
-  nlohmann::ordered_json j;
-  j["gross_kg"] = c.request.gross_mass_kg;
-  j["altitude_m"] = c.request.altitude_m;
-  j["isa_dev_K"] = c.request.isa_dev_K;
-  j["points"] = nlohmann::ordered_json::array();
-  for (const auto& p : c.points) {
-    nlohmann::ordered_json q = {{"airspeed_kt", p.airspeed_kt},
-                                {"total_power_kW", p.total_power_kW},
-                                {"engine_power_hp", p.engine_power_hp},
-                                {"fuel_flow_kg_per_h", p.fuel_flow_kg_per_h},
-                                {"specific_range_km_per_kg", p.specific_range_km_per_kg},
-                                {"feasible", p.feasible},
-                                {"flags", p.flags}};
-    Reason(q, "reason", p.reason);
-    j["points"].push_back(q);
-  }
-  if (c.vbe) {
-    j["vbe_kt"] = c.vbe->airspeed_kt;
-    j["min_fuel_flow_kg_per_h"] = c.vbe->value;
-    if (c.vbe->at_grid_edge) j["vbe_at_grid_edge"] = true;
-  }
-  if (c.vbr) {
-    j["vbr_kt"] = c.vbr->airspeed_kt;
-    j["max_specific_range_km_per_kg"] = c.vbr->value;
-    if (c.vbr->at_grid_edge) j["vbr_at_grid_edge"] = true;
-  }
-  Optional(j, "max_speed_kt", c.max_speed_kt);
-  Reason(j, "max_speed_limited_by", c.max_speed_limited_by);
-  Reason(j, "max_speed_reason", c.max_speed_reason);
-  Optional(j, "hover_fuel_flow_kg_per_h", c.hover_fuel_flow_kg_per_h);
-  Reason(j, "hover_reason", c.hover_reason);
-  Optional(j, "max_rate_of_climb_m_per_s", c.max_rate_of_climb_m_per_s);
-  Reason(j, "rate_of_climb_reason", c.rate_of_climb_reason);
-  if (c.mcp_at_vbe && c.mcp_at_vbe->ok) {
-    j["mcp_at_vbe_kW"] = c.mcp_at_vbe->total_W / 1e3;
-    j["mcp_at_vbe_limited_by"] = c.mcp_at_vbe->limited_by;
-  }
-  return j;
-}
-
-nlohmann::ordered_json CeilingJson(const mission::HoverCeiling& c) {
-  nlohmann::ordered_json j;
-  j["gross_kg"] = c.request.gross_mass_kg;
-  j["isa_dev_K"] = c.request.isa_dev_K;
-  Optional(j, "hover_ceiling_oge_m", c.oge.altitude_m);
-  Optional(j, "hover_ceiling_ige_m", c.ige.altitude_m);
-  j["limited_by"] = c.limited_by;
-  j["ige_skid_height_m"] = c.request.ige_skid_height_m;
-  Reason(j, "ige_limited_by", c.ige.limited_by);
-  Reason(j, "oge_reason", c.oge.reason);
-  Reason(j, "ige_reason", c.ige.reason);
-  // Sensitivity to the hover power required scaled by 0.95 and 1.05.
-  Optional(j, "hover_ceiling_oge_power_minus5_m", c.oge_power_minus5.altitude_m);
-  Optional(j, "hover_ceiling_oge_power_plus5_m", c.oge_power_plus5.altitude_m);
-  Optional(j, "hover_ceiling_ige_power_minus5_m", c.ige_power_minus5.altitude_m);
-  Optional(j, "hover_ceiling_ige_power_plus5_m", c.ige_power_plus5.altitude_m);
-  Reason(j, "oge_power_minus5_reason", c.oge_power_minus5.reason);
-  Reason(j, "oge_power_plus5_reason", c.oge_power_plus5.reason);
-  Reason(j, "ige_power_minus5_reason", c.ige_power_minus5.reason);
-  Reason(j, "ige_power_plus5_reason", c.ige_power_plus5.reason);
-  return j;
-}
-
 std::string Cell(bool has, double v, int prec) {
   char text[32];
   if (has) std::snprintf(text, sizeof text, "%.*f", prec, v);
@@ -168,8 +95,6 @@ std::string Cell(bool has, double v, int prec) {
 
 int Output(const PerformanceArgs& args, const job::LoadedStudy& loaded, const job::StudyResult& result) {
   const auto& study = *result.performance;
-  nlohmann::ordered_json out;
-  out["curves"] = nlohmann::ordered_json::array();
   std::ostringstream csv;
   csv.precision(17);
   csv << "gross_kg,altitude_m,isa_dev_K,airspeed_kt,total_power_kW,engine_power_hp,fuel_flow_kg_per_h,"
@@ -177,7 +102,6 @@ int Output(const PerformanceArgs& args, const job::LoadedStudy& loaded, const jo
   std::printf("%8s %8s %8s %9s %8s %9s %8s %-12s %7s %11s %9s\n", "kg", "alt_m", "Vbe_kt", "Wf_min",
               "Vbr_kt", "SR_max", "Vmax_kt", "Vmax_by", "RoC_m/s", "hover_kg/h", "points");
   for (const auto& c : study.curves) {
-    out["curves"].push_back(CurveJson(c));
     int feasible = 0;
     for (const auto& p : c.points) {
       feasible += p.feasible ? 1 : 0;
@@ -205,13 +129,11 @@ int Output(const PerformanceArgs& args, const job::LoadedStudy& loaded, const jo
                    c.request.gross_mass_kg, c.request.altitude_m);
     }
   }
-  out["ceilings"] = nlohmann::ordered_json::array();
   if (!study.ceilings.empty()) {
     std::printf("\n%8s %8s %10s %10s %-14s %17s\n", "kg", "ISA+K", "OGE_m", "IGE_m", "limited_by",
                 "OGE_m at -5/+5 %");
   }
   for (const auto& c : study.ceilings) {
-    out["ceilings"].push_back(CeilingJson(c));
     std::printf("%8.0f %8.0f %10s %10s %-14s %8s/%s\n", c.request.gross_mass_kg, c.request.isa_dev_K,
                 Cell(c.oge.altitude_m.has_value(), c.oge.altitude_m.value_or(0.0), 0).c_str(),
                 Cell(c.ige.altitude_m.has_value(), c.ige.altitude_m.value_or(0.0), 0).c_str(),
@@ -219,34 +141,9 @@ int Output(const PerformanceArgs& args, const job::LoadedStudy& loaded, const jo
                 Cell(c.oge_power_minus5.altitude_m.has_value(), c.oge_power_minus5.altitude_m.value_or(0.0), 0).c_str(),
                 Cell(c.oge_power_plus5.altitude_m.has_value(), c.oge_power_plus5.altitude_m.value_or(0.0), 0).c_str());
   }
-  const auto& prov = result.provenance;
-  nlohmann::ordered_json p;
-  p["hector_version"] = prov.strings.count("hector_version") ? prov.strings.at("hector_version") : "";
-  p["aircraft"] = loaded.aircraft_ref.name();
-  p["engine"] = loaded.engine_ref.name();
-  p["services"] = prov.strings.count("services") ? prov.strings.at("services") : "";
-  p["study"] = result.name;
-  p["study_kind"] = result.kind;
-  p["models"] = prov.models;
-  for (const auto& [k, v] : prov.strings) {
-    if (!p.contains(k)) p[k] = v;
-  }
-  for (const auto& [k, v] : prov.numbers) p[k] = v;
-  p["wall_time_s"] = prov.wall_time_s;
-  p["trim_points"] = prov.trim_counters.points;
-  p["trim_requests"] = prov.trim_counters.requests;
-  p["engine_points"] = prov.engine_counters.points;
-  p["engine_requests"] = prov.engine_counters.requests;
-  p["max_trim_requests_in_flight"] = prov.trim_counters.max_in_flight;
-  p["service_records"] = nlohmann::ordered_json::array();
-  for (const auto& s : prov.services) {
-    p["service_records"].push_back(
-        {{"service", s.service}, {"instance_id", s.instance_id}, {"requests", s.requests}, {"points", s.points}});
-  }
-  out["provenance"] = p;
   if (!args.json_path.empty()) {
     std::ofstream f(args.json_path);
-    if (!(f << out.dump(2) << "\n")) {
+    if (!(f << results::PerformanceResultJson(loaded, result) << "\n")) {
       std::fprintf(stderr, "hector performance: cannot write %s\n", args.json_path.c_str());
       return kExitInvalid;
     }
