@@ -43,6 +43,31 @@ if(NOT TARGET hector::geographiclib)
   add_library(hector::geographiclib ALIAS hector_geographiclib)
 endif()
 
+# The Python module `hector` (python/, issue 15 item 5): pybind11 (Debian pybind11-dev) on the
+# Python 3 headers (python3-dev). ON by default when both are found, OFF in sanitizer builds (an
+# instrumented module cannot load into an uninstrumented python3). A shared module links the
+# static libraries, so every target is compiled position-independent when it is built.
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+if(Python3_FOUND)
+  find_package(pybind11 2.10 CONFIG QUIET)
+endif()
+if(pybind11_FOUND AND NOT HECTOR_SANITIZE)
+  set(hector_python_default ON)
+else()
+  set(hector_python_default OFF)
+endif()
+option(HECTOR_BUILD_PYTHON "Build the Python module hector (needs pybind11-dev, python3-dev)" ${hector_python_default})
+if(HECTOR_BUILD_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "HECTOR_BUILD_PYTHON is ON but pybind11 was not found: install pybind11-dev "
+                        "and python3-dev (deploy/install-deps.sh), or configure with -DHECTOR_BUILD_PYTHON=OFF")
+  endif()
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  message(STATUS "Python module: pybind11 ${pybind11_VERSION}, Python ${Python3_VERSION} (build/python)")
+else()
+  message(STATUS "Python module: off (pybind11-dev or python3-dev missing, a sanitizer build, or HECTOR_BUILD_PYTHON=OFF)")
+endif()
+
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 find_program(FASTDDS_TOOL fastdds)
 
@@ -62,6 +87,9 @@ add_subdirectory(services/engine)
 add_subdirectory(services/emissions)
 add_subdirectory(orchestrator)
 add_subdirectory(deploy)
+if(HECTOR_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(HECTOR_BUILD_TESTS)
   enable_testing()

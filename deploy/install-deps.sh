@@ -23,6 +23,8 @@ packages=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   # test support: procps (pgrep/ps in tests), python3 for the JSON checks in shell tests
   procps python3
+  # the Python module `hector` (issue 15 item 5): pybind11 headers and the Python 3 headers
+  pybind11-dev python3-dev
   # mission time-history plots (hector run --plots): SVG/PNG through gnuplot
   gnuplot-nox
 )
