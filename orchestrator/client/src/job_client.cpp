@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <condition_variable>
+#include <cstdio>
 #include <ctime>
 #include <deque>
 #include <map>
@@ -342,8 +343,9 @@ JobStatus JobClient::Watch(const std::string& job, const std::function<void(cons
   while (!current.terminal()) {
     if (stop && stop()) return current;
     if (std::chrono::steady_clock::now() > deadline) {
-      throw JobError("kTimeout", "job " + job + " is still " + current.state + " after " +
-                                     std::to_string(timeout.count() / 1000) + " s");
+      char waited[32];  // "0.5 s", not "0 s", for a sub-second timeout (Python's wait(timeout=0.5))
+      std::snprintf(waited, sizeof waited, "%g s", static_cast<double>(timeout.count()) / 1000.0);
+      throw JobError("kTimeout", "job " + job + " is still " + current.state + " after " + waited);
     }
     std::vector<JobEvent> events;
     {
