@@ -178,8 +178,14 @@ class ProgressIterator {
       }
       if (event) return JsonToPython(results::JobEventJson(*event));
       if (finished) {
-        if (error) std::rethrow_exception(error);
-        throw py::stop_iteration();
+        if (!error) throw py::stop_iteration();
+        try {
+          std::rethrow_exception(error);
+        } catch (const client::JobError& e) {
+          if (e.code() != "kTimeout") throw;
+          PyErr_SetString(PyExc_TimeoutError, e.what());  // as wait(): a timeout is TimeoutError
+          throw py::error_already_set();
+        }
       }
       if (PyErr_CheckSignals() != 0) {
         stop_ = true;  // detach: the job goes on
