@@ -56,9 +56,11 @@ py::handle g_document_error;  // hector.DocumentError
 /// <prefix>/lib/python3.X/dist-packages/../../../share/hector.
 fs::path ModuleShareDir() {
   Dl_info info{};
-  if (dladdr(reinterpret_cast<void*>(&ModuleShareDir), &info) == 0 || info.dli_fname == nullptr) return {};
+  if (dladdr(reinterpret_cast<void*>(&ModuleShareDir), &info) == 0 || info.dli_fname == nullptr)
+    return {};
   const fs::path dir = fs::path(info.dli_fname).parent_path();
-  for (const fs::path& candidate : {dir / ".." / "share" / "hector", dir / HECTOR_PYTHON_TO_PREFIX / "share" / "hector"}) {
+  for (const fs::path& candidate :
+       {dir / ".." / "share" / "hector", dir / HECTOR_PYTHON_TO_PREFIX / "share" / "hector"}) {
     std::error_code ec;
     if (fs::is_directory(candidate, ec)) return fs::weakly_canonical(candidate, ec);
   }
@@ -74,7 +76,8 @@ std::string ResolveProfile(const std::string& profile) {
   if (share.empty()) {
     throw std::runtime_error(
         "hector: no share/hector directory beside the module (looked in ../share/hector and " +
-        std::string(HECTOR_PYTHON_TO_PREFIX) + "/share/hector): pass profile= or set HECTOR_PROFILE");
+        std::string(HECTOR_PYTHON_TO_PREFIX) +
+        "/share/hector): pass profile= or set HECTOR_PROFILE");
   }
   return (share / "profiles" / "localhost.xml").string();
 }
@@ -83,7 +86,9 @@ py::object JsonToPython(const nlohmann::ordered_json& j) {
   return py::module_::import("json").attr("loads")(j.dump());
 }
 
-py::object TextToPython(const std::string& text) { return py::module_::import("json").attr("loads")(text); }
+py::object TextToPython(const std::string& text) {
+  return py::module_::import("json").attr("loads")(text);
+}
 
 constexpr std::chrono::milliseconds kForever{std::chrono::hours(24 * 365 * 10)};
 
@@ -104,9 +109,10 @@ struct Session {
   void BeginWatch(const std::string& job) {
     std::lock_guard lock(watch_mutex);
     if (!watching.empty()) {
-      throw std::runtime_error("hector: this Client is already watching job " + watching +
-                               " (wait() or progress()); one watch at a time per Client: finish or drop that "
-                               "iterator, or make another Client");
+      throw std::runtime_error(
+          "hector: this Client is already watching job " + watching +
+          " (wait() or progress()); one watch at a time per Client: finish or drop that "
+          "iterator, or make another Client");
     }
     watching = job;
   }
@@ -121,7 +127,8 @@ struct Session {
 /// every 100 ms. It ends after the terminal event; an error of the watch is raised by __next__.
 class ProgressIterator {
  public:
-  ProgressIterator(std::shared_ptr<Session> session, std::string job, std::chrono::milliseconds timeout)
+  ProgressIterator(std::shared_ptr<Session> session, std::string job,
+                   std::chrono::milliseconds timeout)
       : session_(std::move(session)), job_(std::move(job)) {
     session_->BeginWatch(job_);
     thread_ = std::thread([this, timeout] {
@@ -166,7 +173,8 @@ class ProgressIterator {
       {
         py::gil_scoped_release release;
         std::unique_lock lock(mutex_);
-        cv_.wait_for(lock, std::chrono::milliseconds(100), [this] { return !events_.empty() || done_; });
+        cv_.wait_for(lock, std::chrono::milliseconds(100),
+                     [this] { return !events_.empty() || done_; });
         if (!events_.empty()) {
           event = std::move(events_.front());
           events_.pop_front();
@@ -208,7 +216,8 @@ class ProgressIterator {
 
 class Job {
  public:
-  Job(std::shared_ptr<Session> session, std::string id) : session_(std::move(session)), id_(std::move(id)) {
+  Job(std::shared_ptr<Session> session, std::string id)
+      : session_(std::move(session)), id_(std::move(id)) {
     client::OrchestratorOf(id_);  // a malformed id fails here, naming the expected form
   }
   const std::string& id() const { return id_; }
@@ -284,7 +293,8 @@ class Job {
       }
       doc::MissionBundle bundle;
       if (!bundle.ParseFromString(session_->jobs->Bundle(id_))) {
-        throw client::JobError("kFailed", "job " + id_ + ": its bundle is not a hector.doc.MissionBundle");
+        throw client::JobError("kFailed",
+                               "job " + id_ + ": its bundle is not a hector.doc.MissionBundle");
       }
       text = results::JobResultJson(bundle, session_->jobs->Result(id_));
     }
@@ -297,7 +307,8 @@ class Job {
     std::string text;
     {
       py::gil_scoped_release release;
-      text = mission::WriteJson(job::ParseResult(session_->jobs->PointResult(id_, static_cast<std::uint64_t>(index))));
+      text = mission::WriteJson(
+          job::ParseResult(session_->jobs->PointResult(id_, static_cast<std::uint64_t>(index))));
     }
     return TextToPython(text);
   }
@@ -381,7 +392,8 @@ class Client {
 
   std::string Repr() const {
     const auto& o = session_->participant->options();
-    return "<hector.Client domain_id=" + std::to_string(o.domain_id) + " namespace='" + o.namespace_name + "'>";
+    return "<hector.Client domain_id=" + std::to_string(o.domain_id) + " namespace='" +
+           o.namespace_name + "'>";
   }
 
  private:
@@ -402,16 +414,17 @@ PYBIND11_MODULE(hector, m) {
   using namespace hector::python;
   m.doc() = "hector: submit, watch and collect hector-orchestrator jobs (missions and studies)";
 
-  g_job_error = PyErr_NewExceptionWithDoc(
-      "hector.JobError",
-      "A job command refused or failed; `code` is the status code name (kUnavailable, kTimeout, kBadRequest, ...).",
-      PyExc_Exception, nullptr);
+  g_job_error = PyErr_NewExceptionWithDoc("hector.JobError",
+                                          "A job command refused or failed; `code` is the status "
+                                          "code name (kUnavailable, kTimeout, kBadRequest, ...).",
+                                          PyExc_Exception, nullptr);
   py::setattr(g_job_error, "code", py::none());
   m.attr("JobError") = g_job_error;
-  g_document_error = PyErr_NewExceptionWithDoc(
-      "hector.DocumentError",
-      "A document that does not validate or cannot be read; the message lists file:line:column: field: rule.",
-      PyExc_ValueError, nullptr);
+  g_document_error =
+      PyErr_NewExceptionWithDoc("hector.DocumentError",
+                                "A document that does not validate or cannot be read; the message "
+                                "lists file:line:column: field: rule.",
+                                PyExc_ValueError, nullptr);
   m.attr("DocumentError") = g_document_error;
   py::register_exception_translator([](std::exception_ptr p) {
     try {
@@ -423,31 +436,39 @@ PYBIND11_MODULE(hector, m) {
     }
   });
 
-  py::class_<ProgressIterator>(m, "Progress", "Iterator of a job's progress events (Job.progress())")
+  py::class_<ProgressIterator>(m, "Progress",
+                               "Iterator of a job's progress events (Job.progress())")
       .def("__iter__", [](py::object self) { return self; })
       .def("__next__", &ProgressIterator::Next);
 
   py::class_<Job>(m, "Job", "A job of hector-orchestrator, addressed by its id")
-      .def(py::init([](const Client& client, const std::string& id) { return Job(client.session(), id); }),
+      .def(py::init([](const Client& client, const std::string& id) {
+             return Job(client.session(), id);
+           }),
            py::arg("client"), py::arg("job_id"))
       .def_property_readonly("id", &Job::id)
       .def("status", &Job::Status, "the job's status (the keys of `hector status --json`)")
       .def("progress", &Job::Progress, py::arg("timeout") = py::none(),
-           "iterator of progress events (dicts: the status keys plus event, stage, iteration, point); "
+           "iterator of progress events (dicts: the status keys plus event, stage, iteration, "
+           "point); "
            "ends after the terminal state")
       .def("wait", &Job::Wait, py::arg("timeout") = py::none(),
            "wait until the job ends; its final status. TimeoutError after `timeout` seconds")
-      .def("cancel", &Job::Cancel, "cancel the job (a running one stops at its next point boundary)")
+      .def("cancel", &Job::Cancel,
+           "cancel the job (a running one stops at its next point boundary)")
       .def("result", &Job::Result, "the result document (as `hector results JOB --json` writes it)")
-      .def("point_result", &Job::PointResult, py::arg("index"), "a sweep point's mission result document")
+      .def("point_result", &Job::PointResult, py::arg("index"),
+           "a sweep point's mission result document")
       .def("__repr__", &Job::Repr);
 
-  py::class_<Client>(m, "Client", "A participant in a hector namespace, talking to its orchestrators")
+  py::class_<Client>(m, "Client",
+                     "A participant in a hector namespace, talking to its orchestrators")
       .def(py::init<int, const std::string&, const std::string&>(), py::arg("domain_id") = 42,
            py::arg("namespace") = "default", py::arg("profile") = "")
       .def("submit", &Client::Submit, py::arg("path_or_text"), py::arg("priority") = 0,
            "submit a mission or study document (a file path, or the document's text) as a job")
-      .def("jobs", &Client::Jobs, "every job of every orchestrator in the namespace (list of status dicts)")
+      .def("jobs", &Client::Jobs,
+           "every job of every orchestrator in the namespace (list of status dicts)")
       .def("job", &Client::GetJob, py::arg("job_id"), "the job with this id")
       .def("__repr__", &Client::Repr);
 }

@@ -33,12 +33,12 @@ Json CurveJson(const mission::PerformanceCurve& c) {
   j["points"] = Json::array();
   for (const auto& p : c.points) {
     Json q = {{"airspeed_kt", p.airspeed_kt},
-                                {"total_power_kW", p.total_power_kW},
-                                {"engine_power_hp", p.engine_power_hp},
-                                {"fuel_flow_kg_per_h", p.fuel_flow_kg_per_h},
-                                {"specific_range_km_per_kg", p.specific_range_km_per_kg},
-                                {"feasible", p.feasible},
-                                {"flags", p.flags}};
+              {"total_power_kW", p.total_power_kW},
+              {"engine_power_hp", p.engine_power_hp},
+              {"fuel_flow_kg_per_h", p.fuel_flow_kg_per_h},
+              {"specific_range_km_per_kg", p.specific_range_km_per_kg},
+              {"feasible", p.feasible},
+              {"flags", p.flags}};
     Reason(q, "reason", p.reason);
     j["points"].push_back(q);
   }
@@ -104,7 +104,8 @@ std::string PerformanceResultJson(const job::LoadedStudy& loaded, const job::Stu
   for (const auto& c : study.ceilings) out["ceilings"].push_back(CeilingJson(c));
   const auto& prov = result.provenance;
   Json p;
-  p["hector_version"] = prov.strings.count("hector_version") ? prov.strings.at("hector_version") : "";
+  p["hector_version"] =
+      prov.strings.count("hector_version") ? prov.strings.at("hector_version") : "";
   p["aircraft"] = loaded.aircraft_ref.name();
   p["engine"] = loaded.engine_ref.name();
   p["services"] = prov.strings.count("services") ? prov.strings.at("services") : "";
@@ -123,15 +124,18 @@ std::string PerformanceResultJson(const job::LoadedStudy& loaded, const job::Stu
   p["max_trim_requests_in_flight"] = prov.trim_counters.max_in_flight;
   p["service_records"] = Json::array();
   for (const auto& s : prov.services) {
-    p["service_records"].push_back(
-        {{"service", s.service}, {"instance_id", s.instance_id}, {"requests", s.requests}, {"points", s.points}});
+    p["service_records"].push_back({{"service", s.service},
+                                    {"instance_id", s.instance_id},
+                                    {"requests", s.requests},
+                                    {"points", s.points}});
   }
   out["provenance"] = p;
   return out.dump(2);
 }
 
 std::string PayloadRangeResultJson(const job::LoadedStudy& loaded, const job::StudyResult& result,
-                                   const std::vector<std::string>& mission_files, const std::string& json_dir) {
+                                   const std::vector<std::string>& mission_files,
+                                   const std::string& json_dir) {
   if (!result.payload_range) {
     throw std::invalid_argument("the result of study " + result.name + " is a " + result.kind +
                                 ", not a payload-range diagram");
@@ -189,7 +193,8 @@ std::string PayloadRangeResultJson(const job::LoadedStudy& loaded, const job::St
   out["message"] = study.message;
   const auto& prov = result.provenance;
   Json pj;
-  pj["hector_version"] = prov.strings.count("hector_version") ? prov.strings.at("hector_version") : "";
+  pj["hector_version"] =
+      prov.strings.count("hector_version") ? prov.strings.at("hector_version") : "";
   pj["aircraft"] = aircraft_path;
   pj["engine"] = loaded.engine_ref.name();
   pj["services"] = prov.strings.count("services") ? prov.strings.at("services") : "";
@@ -229,7 +234,8 @@ std::string JobResultJson(const doc::MissionBundle& bundle, const std::string& r
   if (loaded.kind == job::kPerformanceStudyKind) return PerformanceResultJson(loaded, result);
   if (loaded.kind == job::kPayloadRangeStudyKind) return PayloadRangeResultJson(loaded, result);
   if (loaded.kind == job::kSweepStudyKind) return job::WriteSweepJson(result);
-  throw std::runtime_error("no JSON writer for study kind " + loaded.kind + " (study " + loaded.name + ")");
+  throw std::runtime_error("no JSON writer for study kind " + loaded.kind + " (study " +
+                           loaded.name + ")");
 }
 
 Json JobStatusJson(const client::JobStatus& s) {
@@ -257,7 +263,9 @@ Json JobEventJson(const client::JobEvent& e) {
   j["stage"] = e.stage;
   j["iteration"] = e.iteration;
   if (e.point) {
-    j["point"] = {{"index", e.point_index}, {"label", e.point_label}, {"status", e.point_status},
+    j["point"] = {{"index", e.point_index},
+                  {"label", e.point_label},
+                  {"status", e.point_status},
                   {"fuel_burn_kg", e.point_fuel_burn_kg}};
   }
   return j;

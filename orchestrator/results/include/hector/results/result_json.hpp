@@ -30,8 +30,8 @@ std::string PayloadRangeResultJson(const job::LoadedStudy& loaded, const job::St
 
 /// The result document of a job, as `hector results JOB --json FILE` writes it (without mission
 /// files), from the job's bundle and its serialized result (a hector.doc.MissionResultMsg for a
-/// mission, a StudyResultMsg for a study; a sweep's is job::WriteSweepJson). Throws std::runtime_error when the bytes do not parse or
-/// the study kind has no JSON writer.
+/// mission, a StudyResultMsg for a study; a sweep's is job::WriteSweepJson). Throws
+/// std::runtime_error when the bytes do not parse or the study kind has no JSON writer.
 std::string JobResultJson(const doc::MissionBundle& bundle, const std::string& result_bytes);
 
 /// One job as `hector status --json` lists it: job, orchestrator, kind, name, state, points_done,
