@@ -1,12 +1,13 @@
 #!/usr/bin/env python3
-"""Submit hector jobs together, follow their progress and print their totals as a table.
+"""Submit a sweep (or any missions and sweeps), follow its progress, print its totals as a table.
 
     PYTHONPATH=build/python python3 docs/examples/sweep_table.py [DOCUMENT ...] [--json FILE]
 
-Every DOCUMENT (default: the PATM and LEM reference missions) is submitted to the orchestrators
-of the namespace at once; the script then follows each job's progress events (stderr), fetches
-its result document (the one `hector results JOB --json` writes) and prints one row per mission,
-or one row per point for a sweep study, on stdout. --json also writes the rows with full
+Every DOCUMENT (default: the PATM sweep, data/studies/patm-sweep.textproto: 3 payloads x 4 ISA
+deviations) is submitted to the orchestrators of the namespace at once; the script then follows
+each job's progress events (state changes and finished sweep points, on stderr), fetches its
+result document (the one `hector results JOB --json` writes) and prints one row per sweep point,
+or one row per mission, on stdout. --json also writes the rows with full
 precision. The bus comes from HECTOR_DOMAIN_ID, HECTOR_NAMESPACE and HECTOR_PROFILE (as for the
 `hector` command). Exit 0 when every job succeeded. Walk-through: docs/scripting.md.
 """
@@ -20,8 +21,7 @@ import time
 import hector
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-DEFAULT_DOCUMENTS = [ROOT / "data" / "missions" / "patm.textproto",
-                     ROOT / "data" / "missions" / "lem.textproto"]
+DEFAULT_DOCUMENTS = [ROOT / "data" / "studies" / "patm-sweep.textproto"]
 TOTALS = ["iterations", "fuel_burn_kg", "takeoff_fuel_kg", "time_s", "range_km", "co2_kg"]
 
 
@@ -47,6 +47,8 @@ def follow(job):
 
 def rows_of(status, result):
     """One row per mission, or per point of a sweep (its `points`, each with the mission totals)."""
+    if status["kind"] not in ("mission", "sweep"):
+        raise SystemExit(f"{status['job']}: a {status['kind']} job has no mission totals to tabulate")
     points = result["points"] if status["kind"] == "sweep" else [result]
     rows = []
     for p in points:
@@ -76,7 +78,7 @@ def print_table(rows):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("documents", nargs="*", default=[str(p) for p in DEFAULT_DOCUMENTS],
-                        help="mission or study documents (default: PATM and LEM)")
+                        help="mission or sweep documents (default: the PATM sweep)")
     parser.add_argument("--json", help="write the rows, full precision, to this file")
     args = parser.parse_args()
 
