@@ -8,11 +8,11 @@
 
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
+#include "files.hpp"
 #include "process.hpp"
 #include "service_fleet.hpp"
 
@@ -21,13 +21,6 @@ namespace {
 
 using namespace std::chrono_literals;
 using nlohmann::json;
-
-json ReadJson(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return json::parse(s.str(), nullptr, false);
-}
 
 std::vector<std::string> Lines(const std::string& text) {
   std::vector<std::string> lines;
