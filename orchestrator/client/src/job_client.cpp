@@ -243,6 +243,16 @@ JobStatus JobClient::Submit(const std::string& bundle, int priority, std::string
   if (submission_id.empty()) submission_id = RandomUuid();
   auto orchestrators = Orchestrators(impl_->options.orchestrator_wait,
                                      std::chrono::milliseconds(prefer.empty() ? 0 : 1000));
+  if (!prefer.empty()) {
+    // The orchestrator asked for first: wait for it to answer (it may be discovered late), up to
+    // the orchestrator wait; if it never does, the others take the job.
+    const auto until = impl_->created + impl_->options.orchestrator_wait;
+    while (std::find(orchestrators.begin(), orchestrators.end(), prefer) == orchestrators.end() &&
+           std::chrono::steady_clock::now() < until) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      orchestrators = impl_->client->ReadyReplicas();
+    }
+  }
   if (orchestrators.empty()) {
     throw JobError("kUnavailable", "no hector-orchestrator answered in namespace '" +
                                        impl_->participant.options().namespace_name + "' within " +
