@@ -17,7 +17,7 @@ SWEEP=$("$B/hector" submit data/studies/patm-sweep.textproto --log-level error);
 echo '$ hector submit data/missions/patm.textproto'
 PATM=$("$B/hector" submit data/missions/patm.textproto --log-level error); echo "$PATM"
 ( "$B/hector" watch "$SWEEP" --log-level error > "$T/watch.out" 2>&1; echo "[second shell: hector watch exited $?]" >> "$T/watch.out" ) &
-until grep -q " point " "$T/watch.out"; do sleep 0.1; done   # the first points are stored
+until grep -qs " point " "$T/watch.out"; do sleep 0.1; done   # the first points are stored
 echo '$ hector status'
 "$B/hector" status --log-level error
 echo '$ kill -9 <hector-orchestrator>        # mid-sweep'
@@ -27,7 +27,7 @@ echo '$ hector-orchestrator --state-dir STATE &   # restarted on the same store'
 sleep 1; head -1 "$T/orch2.log"
 echo "\$ hector watch $PATM"
 "$B/hector" watch "$PATM" --log-level error | tail -1
-while ! grep -q "hector watch exited" "$T/watch.out"; do sleep 0.5; done
+while ! grep -qs "hector watch exited" "$T/watch.out"; do sleep 0.5; done
 echo '--- the second shell: hector watch of the sweep ---'
 grep -E "point|queued|succeeded|exited" "$T/watch.out"
 echo '$ hector status'
