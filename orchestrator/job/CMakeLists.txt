@@ -7,5 +7,5 @@ target_include_directories(hector_mission_job PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(hector_mission_job PUBLIC hector_orchestrator_ports hector_mission_config
   hector_trim_config hector_trim_node hector_engine_config hector_engine_node
   hector_emissions_config hector_emissions_node hector_proto
-  PRIVATE nlohmann_json::nlohmann_json)
+  nlohmann_json::nlohmann_json)
 hector_target_warnings(hector_mission_job)

@@ -92,21 +92,8 @@ std::string WriteSweepJson(const StudyResult& result) {
   for (const auto& [k, v] : prov.strings) pj[k] = v;
   for (const auto& [k, v] : prov.numbers) pj[k] = v;
   pj["tolerance"] = prov.tolerance;
-  pj["wall_time_s"] = prov.wall_time_s;
-  pj["trim_requests"] = prov.trim_counters.requests;
-  pj["trim_points"] = prov.trim_counters.points;
-  pj["engine_requests"] = prov.engine_counters.requests;
-  pj["engine_points"] = prov.engine_counters.points;
-  pj["emissions_requests"] = prov.emissions_counters.requests;
-  pj["emissions_points"] = prov.emissions_counters.points;
-  pj["max_trim_requests_in_flight"] = prov.trim_counters.max_in_flight;
-  pj["service_records"] = Json::array();
-  for (const auto& sr : prov.services) {
-    pj["service_records"].push_back({{"service", sr.service},
-                                     {"instance_id", sr.instance_id},
-                                     {"requests", sr.requests},
-                                     {"points", sr.points}});
-  }
+  const auto counters = StudyCountersJson(prov);  // kept alive: items() refers into it
+  for (const auto& [k, v] : counters.items()) pj[k] = v;
   out["provenance"] = pj;
   return out.dump(2) + "\n";
 }
@@ -199,6 +186,26 @@ std::string WriteSweepSummary(const StudyResult& result) {
   }
   out += line;
   return out;
+}
+
+Json StudyCountersJson(const mission::Provenance& prov) {
+  Json pj;
+  pj["wall_time_s"] = prov.wall_time_s;
+  pj["trim_requests"] = prov.trim_counters.requests;
+  pj["trim_points"] = prov.trim_counters.points;
+  pj["engine_requests"] = prov.engine_counters.requests;
+  pj["engine_points"] = prov.engine_counters.points;
+  pj["emissions_requests"] = prov.emissions_counters.requests;
+  pj["emissions_points"] = prov.emissions_counters.points;
+  pj["max_trim_requests_in_flight"] = prov.trim_counters.max_in_flight;
+  pj["service_records"] = Json::array();
+  for (const auto& sr : prov.services) {
+    pj["service_records"].push_back({{"service", sr.service},
+                                     {"instance_id", sr.instance_id},
+                                     {"requests", sr.requests},
+                                     {"points", sr.points}});
+  }
+  return pj;
 }
 
 }  // namespace hector::job

@@ -2,6 +2,7 @@
 // The writers of a sweep result (study kind sweep-study): the JSON result document (`hector sweep
 // --json`, and `hector results JOB --json` for a sweep job), one CSV row per point, and a
 // one-screen text summary. Field names of the mission totals are those of `hector run --json`.
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "study_job.hpp"
@@ -28,5 +29,10 @@ std::string WriteSweepCsv(const StudyResult& result);
 /// A text table of the points (at most 30 rows: the first 20 and the last 10 of a longer
 /// sweep) with the converged count and the fuel-burn range: what `hector sweep` prints.
 std::string WriteSweepSummary(const StudyResult& result);
+
+/// The service counters of a study's provenance as its JSON writers print them (wall_time_s, the
+/// trim / engine / emissions requests and points, max_trim_requests_in_flight, service_records):
+/// one block for the sweep, performance and payload-range documents.
+nlohmann::ordered_json StudyCountersJson(const mission::Provenance& provenance);
 
 }  // namespace hector::job

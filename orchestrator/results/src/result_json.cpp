@@ -116,19 +116,8 @@ std::string PerformanceResultJson(const job::LoadedStudy& loaded, const job::Stu
     if (!p.contains(k)) p[k] = v;
   }
   for (const auto& [k, v] : prov.numbers) p[k] = v;
-  p["wall_time_s"] = prov.wall_time_s;
-  p["trim_points"] = prov.trim_counters.points;
-  p["trim_requests"] = prov.trim_counters.requests;
-  p["engine_points"] = prov.engine_counters.points;
-  p["engine_requests"] = prov.engine_counters.requests;
-  p["max_trim_requests_in_flight"] = prov.trim_counters.max_in_flight;
-  p["service_records"] = Json::array();
-  for (const auto& s : prov.services) {
-    p["service_records"].push_back({{"service", s.service},
-                                    {"instance_id", s.instance_id},
-                                    {"requests", s.requests},
-                                    {"points", s.points}});
-  }
+  const auto counters = job::StudyCountersJson(prov);  // kept alive: items() refers into it
+  for (const auto& [k, v] : counters.items()) p[k] = v;
   out["provenance"] = p;
   return out.dump(2);
 }
