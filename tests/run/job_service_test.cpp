@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -85,6 +86,21 @@ struct Bus {
       auto s = Status(job);
       if (!s.is_discarded() && s["state"] == "running" && s["points_done"].get<std::uint64_t>() >= points) return true;
       std::this_thread::sleep_for(100ms);
+    }
+    return false;
+  }
+  /// `hector node list` shows a ready node of every role of `roles`.
+  bool RolesReady(const std::set<std::string>& roles, std::chrono::seconds limit = 30s) const {
+    const auto deadline = std::chrono::steady_clock::now() + limit;
+    while (std::chrono::steady_clock::now() < deadline) {
+      auto j = json::parse(Run({"node", "list", "--json", "--timeout", "1"}, 20s).out, nullptr, false);
+      std::set<std::string> ready;
+      if (!j.is_discarded() && j.contains("nodes")) {
+        for (const auto& n : j["nodes"]) {
+          if (n["state"] == "ready" && n["stale"] == false) ready.insert(n["role"].get<std::string>());
+        }
+      }
+      if (std::includes(ready.begin(), ready.end(), roles.begin(), roles.end())) return true;
     }
     return false;
   }
@@ -257,6 +273,8 @@ TEST(JobService, CtrlCOnHectorRunCancelsItsJob) {
   SpawnOptions o;
   o.stdout_path = bus.dir + "/run.out";
   o.stderr_path = bus.dir + "/run.err";
+  // --services existing needs every role ready at once (it waits 2 s).
+  ASSERT_TRUE(bus.RolesReady({"trim", "engine", "emissions", "orchestrator"}));
   auto run = ChildProcess::Spawn(bus.Cli({"run", SourcePath("data/missions/lem.textproto"), "--services", "existing"}), o);
   std::string job;
   const auto deadline = std::chrono::steady_clock::now() + 60s;
