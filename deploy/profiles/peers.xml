@@ -13,6 +13,9 @@
       <transport_descriptor>
         <transport_id>hector_udp</transport_id>
         <type>UDPv4</type>
+        <!-- participant ids 0..31 of every initial peer are tried (the default 4 misses the fifth
+             hector process on a host, fastdds-notes #19) -->
+        <maxInitialPeersRange>32</maxInitialPeersRange>
       </transport_descriptor>
     </transport_descriptors>
     <participant profile_name="hector_participant" is_default_profile="true">

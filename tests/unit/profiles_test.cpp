@@ -67,6 +67,16 @@ TEST(Profiles, PeersCoversThirtyTwoParticipantsPerHost) {
   auto qos = LoadParticipant(Shipped("peers.xml"));
   ExpectLiveness(qos);
   EXPECT_FALSE(qos.wire_protocol().builtin.initialPeersList.empty());
+  // The UDP transport tries participant ids 0..31 of each initial peer (issue 16: the default 4
+  // left the fifth process on a host undiscovered).
+  bool udp = false;
+  for (const auto& t : qos.transport().user_transports) {
+    if (auto* u = dynamic_cast<const eprosima::fastdds::rtps::UDPv4TransportDescriptor*>(t.get())) {
+      udp = true;
+      EXPECT_GE(u->max_initial_peers_range(), 32u);
+    }
+  }
+  EXPECT_TRUE(udp) << "peers.xml defines a UDPv4 transport";
 }
 
 TEST(Profiles, DiscoveryServerIsAClient) {
