@@ -28,8 +28,9 @@ void AddNodeCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<
   list->add_flag("--all-namespaces", args->all_namespaces, "every namespace of the domain");
   list->callback([&run, &flags, args] {
     run = [&flags, args] {
-      dds::Participant participant(
-          dds::ToParticipantOptions(flags, "cli", MakeInstanceId("cli", "")));
+      auto options = dds::ToParticipantOptions(flags, "cli", MakeInstanceId("cli", ""));
+      options.monitor = true;  // SUPER_CLIENT behind a discovery server
+      dds::Participant participant(options);
       dds::NodeListOptions lo;
       lo.timeout = std::chrono::milliseconds(static_cast<long>(args->timeout_s * 1000.0));
       lo.all_namespaces = args->all_namespaces;

@@ -33,7 +33,9 @@ using Clock = std::chrono::steady_clock;
 using dds::OrderedJson;
 
 dds::ParticipantOptions CliParticipant(const dds::CommonFlags& flags) {
-  return dds::ToParticipantOptions(flags, "cli", MakeInstanceId("cli", ""));
+  auto o = dds::ToParticipantOptions(flags, "cli", MakeInstanceId("cli", ""));
+  o.monitor = true;  // SUPER_CLIENT behind a discovery server (deploy/profiles/discovery-server.xml)
+  return o;
 }
 
 std::chrono::milliseconds Ms(double seconds) {

@@ -87,6 +87,20 @@ TEST(Profiles, DiscoveryServerIsAClient) {
   EXPECT_EQ(qos.wire_protocol().builtin.discovery_config.m_DiscoveryServers.size(), 1u);
 }
 
+TEST(Profiles, DiscoveryServerMonitorsAreSuperClientsOfTheSameServer) {
+  auto client = LoadParticipant(Shipped("discovery-server.xml"));
+  fdds::DomainParticipantQos monitor;
+  ASSERT_EQ(fdds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(
+                dds::kMonitorParticipantProfile, monitor),
+            ReturnCode_t::RETCODE_OK);
+  ExpectLiveness(monitor);
+  const auto& m = monitor.wire_protocol().builtin.discovery_config;
+  EXPECT_EQ(m.discoveryProtocol, eprosima::fastrtps::rtps::DiscoveryProtocol_t::SUPER_CLIENT);
+  ASSERT_EQ(m.m_DiscoveryServers.size(), 1u);
+  EXPECT_EQ(m.m_DiscoveryServers.front().guidPrefix,
+            client.wire_protocol().builtin.discovery_config.m_DiscoveryServers.front().guidPrefix);
+}
+
 TEST(Profiles, BuiltinTopicQos) {
   LoadParticipant(Shipped("localhost.xml"));
   using eprosima::fastrtps::xmlparser::XMLProfileManager;

@@ -181,8 +181,11 @@ Participant::Participant(ParticipantOptions options)
 
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipantQos qos;
-  if (factory->get_participant_qos_from_profile(kParticipantProfile, qos) !=
-      ReturnCode_t::RETCODE_OK) {
+  const bool monitor_profile =
+      options_.monitor &&
+      factory->get_participant_qos_from_profile(kMonitorParticipantProfile, qos) == ReturnCode_t::RETCODE_OK;
+  if (!monitor_profile && factory->get_participant_qos_from_profile(kParticipantProfile, qos) !=
+                              ReturnCode_t::RETCODE_OK) {
     throw ConfigError({options_.profile}, "participant profile", kParticipantProfile,
                       "must be defined");
   }

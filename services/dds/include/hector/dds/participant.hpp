@@ -21,6 +21,9 @@ struct ParticipantOptions {
   std::string role;                         // trim | engine | emissions | orchestrator | cli
   std::string instance_id;
   std::string interface_hash;               // empty = this build's InterfaceHash()
+  /// A monitor (topic / node commands): uses the profile's hector_participant_monitor when the
+  /// loaded profile defines one (discovery server: SUPER_CLIENT), else hector_participant.
+  bool monitor = false;
   /// Throws ConfigError on a domain outside 0..232 or an empty role/instance/namespace.
   void Validate() const;
 };

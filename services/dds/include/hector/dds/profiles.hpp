@@ -7,6 +7,10 @@ namespace hector::dds {
 
 /// Participant profile every user profile must define (deploy/profiles/*.xml).
 inline constexpr const char* kParticipantProfile = "hector_participant";
+/// Optional, for monitors (`hector topic …`, `hector node …`): a profile file may define it beside
+/// hector_participant (discovery-server.xml: SUPER_CLIENT, so a monitor sees every endpoint the
+/// server knows, not only those matching its own).
+inline constexpr const char* kMonitorParticipantProfile = "hector_participant_monitor";
 /// Topic QoS profiles of the embedded XML.
 inline constexpr const char* kRpcWriterProfile = "hector.rpc.writer";
 inline constexpr const char* kRpcReaderProfile = "hector.rpc.reader";
