@@ -70,6 +70,8 @@ hector_gtest(rpc_test integration DOMAIN 12 LOCK TIMEOUT 120
              SOURCES integration/rpc_test.cpp LIBS hector_dds)
 add_dependencies(rpc_test hector-test-echo)
 
+hector_gtest(node_clock_skew_test integration DOMAIN 20 TIMEOUT 60
+             SOURCES integration/node_clock_skew_test.cpp LIBS hector_dds)
 hector_gtest(trim_service_test integration DOMAIN 13 LOCK TIMEOUT 120
              SOURCES integration/trim_service_test.cpp LIBS hector_dds nlohmann_json::nlohmann_json)
 add_dependencies(trim_service_test hector-trim hector)

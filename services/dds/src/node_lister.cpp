@@ -29,6 +29,13 @@ std::string StateName(v1::NodeState s) {
 struct StatusSample {
   v1::NodeStatus status;
   bool alive = true;
+  /// When this process received it (steady clock): staleness never compares the remote host's
+  /// wall clock with ours (issue 16: 3 s of clock skew marked live nodes stale). A status reaches
+  /// a new reader only from a live writer (TRANSIENT_LOCAL replays come from the writer itself).
+  std::chrono::steady_clock::time_point received;
+  /// A newer heartbeat (higher seq) arrived during this listing: the node is beating now. The
+  /// first sample may be a replay of the writer's last one, however old.
+  bool advanced = false;
 };
 
 void Drain(fdds::DataReader* reader, std::map<std::string, StatusSample>& out) {
@@ -36,7 +43,20 @@ void Drain(fdds::DataReader* reader, std::map<std::string, StatusSample>& out) {
   fdds::SampleInfo info;
   while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
     if (info.valid_data) {
-      out[sample.instance_id()] = {sample, info.instance_state == fdds::ALIVE_INSTANCE_STATE};
+      const auto now = std::chrono::steady_clock::now();
+      const bool alive = info.instance_state == fdds::ALIVE_INSTANCE_STATE;
+      auto it = out.find(sample.instance_id());
+      if (it == out.end()) {
+        out[sample.instance_id()] = {sample, alive, now, false};
+      } else {
+        auto& s = it->second;
+        if (sample.heartbeat_seq() != s.status.heartbeat_seq()) {
+          s.advanced = true;
+          s.received = now;
+        }
+        s.status = sample;
+        s.alive = alive;
+      }
     } else {
       // Dispose or no-writers notification: mark every sample of that instance not alive.
       for (auto& [id, s] : out) {
@@ -91,10 +111,10 @@ std::vector<NodeEntry> ListNodes(Participant& participant, const NodeListOptions
     for (const auto& p : participant.graph().Peers()) {
       if (!in_scope(p)) continue;
       any = true;
-      if (p.Property("hector.interface_hash") == self.interface_hash &&
-          statuses.count(p.Property("hector.instance")) == 0) {
-        complete = false;
-      }
+      if (p.Property("hector.interface_hash") != self.interface_hash) continue;
+      auto it = statuses.find(p.Property("hector.instance"));
+      // Complete once every node's heartbeat advanced (it beats now), or kHeartbeatProof passed.
+      if (it == statuses.end() || (!it->second.advanced && now - start < kHeartbeatProof)) complete = false;
     }
     complete = complete && any;
     if (now - start >= options.min_wait && complete && now - last_change >= options.settle) break;
@@ -102,9 +122,9 @@ std::vector<NodeEntry> ListNodes(Participant& participant, const NodeListOptions
   Drain(reader, statuses);
   participant.subscriber()->delete_datareader(reader);
 
-  auto now_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                    std::chrono::system_clock::now().time_since_epoch())
-                    .count();
+  const auto now = std::chrono::steady_clock::now();
+  const bool proof_waited = now - start >= kHeartbeatProof;
+  auto age_s = [&](const StatusSample& s) { return std::chrono::duration<double>(now - s.received).count(); };
   std::vector<NodeEntry> nodes;
   std::map<std::string, bool> seen;
   for (const auto& p : participant.graph().Peers()) {
@@ -123,12 +143,17 @@ std::vector<NodeEntry> ListNodes(Participant& participant, const NodeListOptions
       const auto& s = it->second.status;
       e.has_status = true;
       e.state = StateName(s.state());
-      e.heartbeat_age_s = static_cast<double>(now_ns - s.heartbeat_unix_ns()) * 1e-9;
+      e.heartbeat_age_s = age_s(it->second);
       e.load = s.load();
       e.per_point_cost_s = s.per_point_cost_s();
       e.requests_served = s.requests_served();
+      // Judged by this process's clock only (never the remote host's wall clock): stale when its
+      // writer is gone, when its last heartbeat seen here is older than stale_after, or when no
+      // new heartbeat arrived within kHeartbeatProof (a node that stopped beating but whose
+      // participant is still in discovery; its first sample here was a replay).
       e.stale = !it->second.alive ||
-                e.heartbeat_age_s * 1000.0 > static_cast<double>(options.stale_after.count());
+                e.heartbeat_age_s * 1000.0 > static_cast<double>(options.stale_after.count()) ||
+                (!it->second.advanced && proof_waited);
     } else if (e.compatible) {
       e.stale = true;  // discovered but never sent a status within the wait
     }
@@ -150,7 +175,7 @@ std::vector<NodeEntry> ListNodes(Participant& participant, const NodeListOptions
     e.compatible = e.interface_hash == self.interface_hash;
     e.has_status = true;
     e.state = StateName(s.status.state());
-    e.heartbeat_age_s = static_cast<double>(now_ns - s.status.heartbeat_unix_ns()) * 1e-9;
+    e.heartbeat_age_s = age_s(s);
     e.stale = true;
     nodes.push_back(std::move(e));
   }

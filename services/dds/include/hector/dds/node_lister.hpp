@@ -21,11 +21,15 @@ struct NodeEntry {
   bool compatible = true;     // interface hash equals ours
   bool stale = false;         // no fresh heartbeat (or its writer is gone)
   bool has_status = false;    // a NodeStatus sample was received
-  double heartbeat_age_s = -1.0;
+  double heartbeat_age_s = -1.0;  // since this process received its last status (local clock)
   double load = 0.0;
   double per_point_cost_s = 0.0;
   std::uint64_t requests_served = 0;
 };
+
+/// A live node heartbeats every second (NodeStatusPublisher): a listing that waited this long and saw
+/// no new heartbeat of a node calls it stale.
+inline constexpr std::chrono::milliseconds kHeartbeatProof{1500};
 
 struct NodeListOptions {
   std::chrono::milliseconds timeout{2000};         // upper bound on the wait
