@@ -98,6 +98,20 @@ endif()
 
 hector_check_core_links()
 
+# `make package`: a .deb of the executables, profiles, data, the Python module and the systemd
+# units (issue 16 item 2); its library dependencies from dpkg-shlibdeps.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME hector)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "mission-level rotorcraft, engine and emissions assessment")
+set(CPACK_PACKAGE_CONTACT "hector developers <hector@localhost>")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "fastdds-tools, gnuplot-nox, python3")
+set(CPACK_STRIP_FILES ON)
+include(CPack)
+
 install(DIRECTORY ${HECTOR_SHARE_DIR}/ DESTINATION share/hector)
 # Shipped models and missions (aircraft, missions, thermo data, maps) with their provenance files.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION share/hector/data)

@@ -4,7 +4,7 @@ PRESET ?= dev
 BUILD_DIR := build
 CTEST_ARGS ?=
 
-.PHONY: deps build test demo lint clean
+.PHONY: deps build test demo lint clean package
 
 deps:
 	./deploy/install-deps.sh
@@ -16,6 +16,9 @@ build: deps
 test: build
 	./tests/support/clean_shm.sh
 	cd $(BUILD_DIR) && ctest --no-tests=error --output-on-failure -j2 -L 'unit|integration|validation' $(CTEST_ARGS)
+
+package: build
+	cmake --build $(BUILD_DIR) --target package
 
 demo: build
 	./deploy/demo.sh $(BUILD_DIR)

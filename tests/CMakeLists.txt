@@ -86,6 +86,12 @@ target_link_libraries(hector-job-bench PRIVATE hector_test_support hector_job_cl
 hector_target_warnings(hector-job-bench)
 add_dependencies(hector-job-bench hector hector-trim hector-engine hector-emissions hector-orchestrator)
 
+# `make package`: the .deb's contents, dependencies and units (tests/unit/package_test.sh).
+add_test(NAME unit.Package.DebHasTheExecutablesProfilesDataModuleAndUnits
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/package_test.sh ${PROJECT_BINARY_DIR} ${HECTOR_BUILD_PYTHON})
+set_tests_properties(unit.Package.DebHasTheExecutablesProfilesDataModuleAndUnits PROPERTIES
+  LABELS unit TIMEOUT 120)
+
 # The CMake half of the dependency rule: a core target linking the middleware fails configure.
 add_test(NAME unit.DependencyRule.CMakeRejectsCoreLinkingMiddleware
          COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/data/core_link_fixture
