@@ -42,6 +42,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct PayloadRangeArgs {
+  ResultPaths out;  // --json, --csv, ... and --quiet
   std::string aircraft;
   std::string mass_model = "paper";
   std::string payload_kg;  // comma-separated list
@@ -49,17 +50,12 @@ struct PayloadRangeArgs {
   double cruise_altitude_m = 200.0;
   double reserve_kg = 0.0;
   double cruise_time_step_s = mission::PayloadRangeRequest{}.cruise_time_step_s;
-  std::string json_path;
-  std::string csv_path;
-  std::string plots_dir;
-  std::string missions_dir;
   std::string study;
   int concurrency = 0;
   bool in_process = false;
   std::string services = "auto";
   int replicas = 1;
   double timeout_s = 600.0;
-  bool quiet = false;
 };
 
 constexpr const char* kName = "hector payload-range";
@@ -197,15 +193,15 @@ std::string RebaseMissionDocument(const std::string& text, const std::string& ai
   return text.substr(0, body) + out;
 }
 
-int Output(const PayloadRangeArgs& args, const job::LoadedStudy& loaded,
+int Output(const ResultPaths& out, const job::LoadedStudy& loaded,
            const job::StudyResult& result) {
   const auto& study = *result.payload_range;
   const std::string aircraft_path = loaded.aircraft_ref.name();
 
   // The missions, as documents `hector run` accepts.
-  std::string missions_dir = args.missions_dir;
-  if (missions_dir.empty() && !args.json_path.empty()) {
-    const fs::path j(args.json_path);
+  std::string missions_dir = out.missions_dir;
+  if (missions_dir.empty() && !out.json_path.empty()) {
+    const fs::path j(out.json_path);
     missions_dir = (j.parent_path() / (j.stem().string() + "-missions")).string();
   }
   std::vector<std::string> mission_files(study.points.size());
@@ -263,24 +259,24 @@ int Output(const PayloadRangeArgs& args, const job::LoadedStudy& loaded,
         << "," << p.corner << "," << (p.converged ? 1 : 0) << "," << p.secant_iterations << ","
         << p.residual << "," << p.mean_aum_kg << "," << p.segments << "\n";
   }
-  if (!args.json_path.empty()) {
-    const std::string json_dir = fs::path(args.json_path).parent_path().string();
-    std::ofstream f(args.json_path);
+  if (!out.json_path.empty()) {
+    const std::string json_dir = fs::path(out.json_path).parent_path().string();
+    std::ofstream f(out.json_path);
     if (!(f << results::PayloadRangeResultJson(loaded, result, mission_files, json_dir) << "\n")) {
-      std::fprintf(stderr, "%s: cannot write %s\n", kName, args.json_path.c_str());
+      std::fprintf(stderr, "%s: cannot write %s\n", kName, out.json_path.c_str());
       return kExitInvalid;
     }
   }
-  if (!args.csv_path.empty()) {
-    std::ofstream f(args.csv_path);
+  if (!out.csv_path.empty()) {
+    std::ofstream f(out.csv_path);
     if (!(f << csv.str())) {
-      std::fprintf(stderr, "%s: cannot write %s\n", kName, args.csv_path.c_str());
+      std::fprintf(stderr, "%s: cannot write %s\n", kName, out.csv_path.c_str());
       return kExitInvalid;
     }
   }
-  if (!args.plots_dir.empty()) {
+  if (!out.plots_dir.empty()) {
     try {
-      for (const auto& p : mission::WritePayloadRangePlot({study}, args.plots_dir)) {
+      for (const auto& p : mission::WritePayloadRangePlot({study}, out.plots_dir)) {
         std::fprintf(stderr, "%s: wrote %s\n", kName, p.string().c_str());
       }
     } catch (const std::exception& e) {
@@ -323,7 +319,7 @@ int Run(const PayloadRangeArgs& args, const dds::CommonFlags& flags) {
   try {
     result = RunStudyWhereAsked(bundle, loaded,
                                 {kName, args.in_process, args.services, args.replicas, args.timeout_s,
-                                 args.quiet, run_id},
+                                 args.out.quiet, run_id},
                                 flags);
   } catch (const Interrupted&) {
     throw;  // exit 130, the job cancelled
@@ -336,19 +332,13 @@ int Run(const PayloadRangeArgs& args, const dds::CommonFlags& flags) {
                  result.kind.c_str());
     return kExitInvalid;
   }
-  return Output(args, loaded, result);
+  return Output(args.out, loaded, result);
 }
 
 }  // namespace
 
 int WritePayloadRangeResult(const ResultPaths& paths, const job::LoadedStudy& loaded, const job::StudyResult& result) {
-  PayloadRangeArgs a;
-  a.json_path = paths.json_path;
-  a.csv_path = paths.csv_path;
-  a.plots_dir = paths.plots_dir;
-  a.missions_dir = paths.missions_dir;
-  a.quiet = paths.quiet;
-  return Output(a, loaded, result);
+  return Output(paths, loaded, result);
 }
 
 void AddPayloadRangeCommand(CLI::App& app, const dds::CommonFlags& flags,
@@ -388,12 +378,12 @@ void AddPayloadRangeCommand(CLI::App& app, const dds::CommonFlags& flags,
                          ->check(CLI::Range(0, 256))
                          ->capture_default_str());
   for (auto* o : defining) study->excludes(o);
-  cmd->add_option("--json", args->json_path,
+  cmd->add_option("--json", args->out.json_path,
                   "write the study as JSON (missions beside it unless --missions)");
-  cmd->add_option("--csv", args->csv_path, "write one row per point as CSV");
-  cmd->add_option("--plots", args->plots_dir, "write the payload-range diagram (gnuplot SVG) here");
-  cmd->add_option("--missions", args->missions_dir, "write each point's mission document here");
-  AddWhereFlags(cmd, args->in_process, args->services, args->replicas, args->timeout_s, args->quiet, "study");
+  cmd->add_option("--csv", args->out.csv_path, "write one row per point as CSV");
+  cmd->add_option("--plots", args->out.plots_dir, "write the payload-range diagram (gnuplot SVG) here");
+  cmd->add_option("--missions", args->out.missions_dir, "write each point's mission document here");
+  AddWhereFlags(cmd, args->in_process, args->services, args->replicas, args->timeout_s, args->out.quiet, "study");
   cmd->callback([&run, &flags, args] { run = [&flags, args] { return Run(*args, flags); }; });
 }
 

@@ -33,6 +33,7 @@ namespace hector::cli {
 namespace {
 
 struct PerformanceArgs {
+  ResultPaths out;  // --json, --csv, ... and --quiet
   std::string study;
   std::string aircraft;
   std::vector<double> gross_kg;
@@ -40,14 +41,10 @@ struct PerformanceArgs {
   double isa_dev_K = 0.0;
   std::string speed_kt = "10:5:130";
   std::vector<double> ceiling_isa_dev_K = {0.0};
-  std::string json_path;
-  std::string csv_path;
-  std::string plots_dir;
   bool in_process = false;
   std::string services = "auto";
   int replicas = 1;
   double timeout_s = 600.0;
-  bool quiet = false;
 };
 
 bool ParseRange(const std::string& s, doc::SpeedGrid& grid, std::string& error) {
@@ -93,7 +90,7 @@ std::string Cell(bool has, double v, int prec) {
   return has ? text : "-";
 }
 
-int Output(const PerformanceArgs& args, const job::LoadedStudy& loaded, const job::StudyResult& result) {
+int Output(const ResultPaths& out, const job::LoadedStudy& loaded, const job::StudyResult& result) {
   const auto& study = *result.performance;
   std::ostringstream csv;
   csv.precision(17);
@@ -141,24 +138,24 @@ int Output(const PerformanceArgs& args, const job::LoadedStudy& loaded, const jo
                 Cell(c.oge_power_minus5.altitude_m.has_value(), c.oge_power_minus5.altitude_m.value_or(0.0), 0).c_str(),
                 Cell(c.oge_power_plus5.altitude_m.has_value(), c.oge_power_plus5.altitude_m.value_or(0.0), 0).c_str());
   }
-  if (!args.json_path.empty()) {
-    std::ofstream f(args.json_path);
+  if (!out.json_path.empty()) {
+    std::ofstream f(out.json_path);
     if (!(f << results::PerformanceResultJson(loaded, result) << "\n")) {
-      std::fprintf(stderr, "hector performance: cannot write %s\n", args.json_path.c_str());
+      std::fprintf(stderr, "hector performance: cannot write %s\n", out.json_path.c_str());
       return kExitInvalid;
     }
   }
-  if (!args.csv_path.empty()) {
-    std::ofstream f(args.csv_path);
+  if (!out.csv_path.empty()) {
+    std::ofstream f(out.csv_path);
     if (!(f << csv.str())) {
-      std::fprintf(stderr, "hector performance: cannot write %s\n", args.csv_path.c_str());
+      std::fprintf(stderr, "hector performance: cannot write %s\n", out.csv_path.c_str());
       return kExitInvalid;
     }
   }
-  if (!args.plots_dir.empty()) {
+  if (!out.plots_dir.empty()) {
     try {
-      auto images = mission::WritePerformancePlots(study.curves, args.plots_dir);
-      if (!study.ceilings.empty()) images.push_back(mission::WriteCeilingPlot(study.ceilings, args.plots_dir));
+      auto images = mission::WritePerformancePlots(study.curves, out.plots_dir);
+      if (!study.ceilings.empty()) images.push_back(mission::WriteCeilingPlot(study.ceilings, out.plots_dir));
       for (const auto& path : images) {
         std::fprintf(stderr, "hector performance: wrote %s\n", path.string().c_str());
       }
@@ -200,7 +197,7 @@ int Run(const PerformanceArgs& args, const dds::CommonFlags& flags) {
     loaded = job::LoadStudy(bundle);
     result = RunStudyWhereAsked(bundle, loaded,
                                 {"hector performance", args.in_process, args.services, args.replicas,
-                                 args.timeout_s, args.quiet, run_id},
+                                 args.timeout_s, args.out.quiet, run_id},
                                 flags);
   } catch (const Interrupted&) {
     throw;  // exit 130, the job cancelled
@@ -213,18 +210,13 @@ int Run(const PerformanceArgs& args, const dds::CommonFlags& flags) {
                  result.kind.c_str());
     return kExitInvalid;
   }
-  return Output(args, loaded, result);
+  return Output(args.out, loaded, result);
 }
 
 }  // namespace
 
 int WritePerformanceResult(const ResultPaths& paths, const job::LoadedStudy& loaded, const job::StudyResult& result) {
-  PerformanceArgs a;
-  a.json_path = paths.json_path;
-  a.csv_path = paths.csv_path;
-  a.plots_dir = paths.plots_dir;
-  a.quiet = paths.quiet;
-  return Output(a, loaded, result);
+  return Output(paths, loaded, result);
 }
 
 void AddPerformanceCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run) {
@@ -253,11 +245,11 @@ void AddPerformanceCommand(CLI::App& app, const dds::CommonFlags& flags, std::fu
                          ->delimiter(',')
                          ->capture_default_str());
   for (auto* o : defining) study->excludes(o);
-  cmd->add_option("--json", args->json_path, "write the curves and ceilings as JSON");
-  cmd->add_option("--csv", args->csv_path, "write every grid point as CSV");
-  cmd->add_option("--plots", args->plots_dir,
+  cmd->add_option("--json", args->out.json_path, "write the curves and ceilings as JSON");
+  cmd->add_option("--csv", args->out.csv_path, "write every grid point as CSV");
+  cmd->add_option("--plots", args->out.plots_dir,
                   "write fuel-flow, specific-range and hover-ceiling plots (gnuplot SVG) here");
-  AddWhereFlags(cmd, args->in_process, args->services, args->replicas, args->timeout_s, args->quiet, "study");
+  AddWhereFlags(cmd, args->in_process, args->services, args->replicas, args->timeout_s, args->out.quiet, "study");
   cmd->callback([&run, &flags, args] { run = [&flags, args] { return Run(*args, flags); }; });
 }
 

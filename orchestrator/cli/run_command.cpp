@@ -6,8 +6,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <set>
 #include <thread>
 
@@ -27,18 +25,15 @@ namespace hector::cli {
 namespace {
 
 struct RunArgs {
+  ResultPaths out;  // --json, --csv, ... and --quiet
   std::string mission;
   std::string schedule = "sequential";
   bool in_process = false;
   std::string services = "auto";
-  std::string json_path;
-  std::string csv_path;
-  std::string plots_dir;
   double tolerance = 1.0e-4;
   int max_iterations = 20;
   double timeout_s = 600.0;
   int replicas = 1;
-  bool quiet = false;
 };
 
 const std::vector<std::string> kRoles = {"trim", "engine", "emissions", "orchestrator"};
@@ -84,22 +79,6 @@ std::vector<mission::PublishedComparison> PublishedComparisons(const std::string
   return out;
 }
 
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-int Output(const RunArgs& args, const mission::MissionResult& result) {
-  ResultPaths paths;
-  paths.json_path = args.json_path;
-  paths.csv_path = args.csv_path;
-  paths.plots_dir = args.plots_dir;
-  paths.quiet = args.quiet;
-  return WriteMissionResult(paths, result, args.mission, ReadText(args.mission));
-}
-
 int Run(const RunArgs& args, const dds::CommonFlags& flags) {
   job::RunSettings settings;
   settings.schedule = args.schedule;
@@ -114,7 +93,7 @@ int Run(const RunArgs& args, const dds::CommonFlags& flags) {
     auto ports = job::MakeInProcessPorts(job);
     auto options = job.options;
     options.on_progress = [&args](const mission::MissionProgress& m) {
-      Progress(args.quiet, job::DescribeProgress(m));
+      Progress(args.out.quiet, job::DescribeProgress(m));
     };
     auto result = mission::RunMission(job.mission.name, job.profile, ports.ports(), options);
     job::FillModelProvenance(job, result);
@@ -130,22 +109,22 @@ int Run(const RunArgs& args, const dds::CommonFlags& flags) {
                                           ports.emissions->counters().points});
     result.provenance.numbers["client_wall_time_s"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    if (!args.quiet && StderrIsTerminal()) std::fputs("\n", stderr);
-    return Output(args, result);
+    if (!args.out.quiet && StderrIsTerminal()) std::fputs("\n", stderr);
+    return WriteMissionResult(args.out, result, bundle.mission_name(), bundle.mission_text());
   }
 
   auto session = OpenServices(args.services, args.replicas, flags, settings.run_id, kRoles,
-                              [&args](const std::string& t) { Progress(args.quiet, t); });
+                              [&args](const std::string& t) { Progress(args.out.quiet, t); });
   auto result = job::ParseResult(SubmitAndFetch(
       *session.participant, bundle, args.timeout_s,
-      [&args](const std::string& t) { Progress(args.quiet, t); }));
+      [&args](const std::string& t) { Progress(args.out.quiet, t); }));
   result.provenance.numbers["client_wall_time_s"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   result.provenance.strings["namespace"] = session.use.namespace_name;
-  if (!args.quiet && StderrIsTerminal()) std::fputs("\n", stderr);
+  if (!args.out.quiet && StderrIsTerminal()) std::fputs("\n", stderr);
   const int killed = session.Close();
   if (killed > 0) std::fprintf(stderr, "hector run: %d service(s) needed SIGKILL\n", killed);
-  return Output(args, result);
+  return WriteMissionResult(args.out, result, bundle.mission_name(), bundle.mission_text());
 }
 
 }  // namespace
@@ -174,10 +153,10 @@ void AddRunCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<i
   cmd->add_option("--schedule", args->schedule, "sequential | parallel")
       ->check(CLI::IsMember({"sequential", "parallel"}))
       ->capture_default_str();
-  AddWhereFlags(cmd, args->in_process, args->services, args->replicas, args->timeout_s, args->quiet, "run");
-  cmd->add_option("--json", args->json_path, "write the result document (JSON)");
-  cmd->add_option("--csv", args->csv_path, "write one row per segment (CSV)");
-  cmd->add_option("--plots", args->plots_dir, "write the time-history plots (gnuplot, SVG)");
+  AddWhereFlags(cmd, args->in_process, args->services, args->replicas, args->timeout_s, args->out.quiet, "run");
+  cmd->add_option("--json", args->out.json_path, "write the result document (JSON)");
+  cmd->add_option("--csv", args->out.csv_path, "write one row per segment (CSV)");
+  cmd->add_option("--plots", args->out.plots_dir, "write the time-history plots (gnuplot, SVG)");
   cmd->add_option("--tolerance", args->tolerance, "relative change of mission fuel burn")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

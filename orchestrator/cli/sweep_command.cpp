@@ -22,17 +22,15 @@ namespace hector::cli {
 namespace {
 
 struct SweepArgs {
+  ResultPaths out;  // --json, --csv, ... and --quiet
   std::string study;
   std::string schedule = "sequential";
   double tolerance = 1.0e-4;
   int max_iterations = 20;
-  std::string json_path;
-  std::string csv_path;
   bool in_process = false;
   std::string services = "auto";
   int replicas = 1;
   double timeout_s = 1800.0;
-  bool quiet = false;
 };
 
 constexpr const char* kName = "hector sweep";
@@ -70,7 +68,7 @@ int Run(const SweepArgs& args, const dds::CommonFlags& flags) {
   try {
     result = RunStudyWhereAsked(bundle, loaded,
                                 {kName, args.in_process, args.services, args.replicas,
-                                 args.timeout_s, args.quiet, settings.run_id},
+                                 args.timeout_s, args.out.quiet, settings.run_id},
                                 flags);
   } catch (const Interrupted&) {
     throw;  // exit 130, the job cancelled
@@ -78,11 +76,7 @@ int Run(const SweepArgs& args, const dds::CommonFlags& flags) {
     std::fprintf(stderr, "%s: %s\n", kName, e.what());
     return kExitInvalid;
   }
-  ResultPaths paths;
-  paths.json_path = args.json_path;
-  paths.csv_path = args.csv_path;
-  paths.quiet = args.quiet;
-  return WriteSweepResult(paths, loaded, result);
+  return WriteSweepResult(args.out, loaded, result);
 }
 
 }  // namespace
@@ -116,10 +110,10 @@ void AddSweepCommand(CLI::App& app, const dds::CommonFlags& flags, std::function
   cmd->add_option("--max-iterations", args->max_iterations, "fuel iterations of each point")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  cmd->add_option("--json", args->json_path,
+  cmd->add_option("--json", args->out.json_path,
                   "write the sweep result (JSON: points and provenance)");
-  cmd->add_option("--csv", args->csv_path, "write one row per point as CSV");
-  AddWhereFlags(cmd, args->in_process, args->services, args->replicas, args->timeout_s, args->quiet, "sweep");
+  cmd->add_option("--csv", args->out.csv_path, "write one row per point as CSV");
+  AddWhereFlags(cmd, args->in_process, args->services, args->replicas, args->timeout_s, args->out.quiet, "sweep");
   cmd->callback([&run, &flags, args] { run = [&flags, args] { return Run(*args, flags); }; });
 }
 
