@@ -93,9 +93,11 @@ Json J(const std::vector<T>& v) {
 
 Json Unknown(int value) { return Json("unknown(" + std::to_string(value) + ")"); }
 
-#define HECTOR_ENUM_CASE(name) \
-  case v1::name:               \
+#define HECTOR_ENUM_CASE_IN(module, name) \
+  case module::name:                       \
     return Json(#name);
+#define HECTOR_ENUM_CASE(name) HECTOR_ENUM_CASE_IN(v1, name)
+#define HECTOR_ENUM2_CASE(name) HECTOR_ENUM_CASE_IN(v2, name)
 
 Json J(v1::StatusCode v) {
   switch (v) {
@@ -141,10 +143,6 @@ Json J(v1::InflowModel v) {
   return Unknown(static_cast<int>(v));
 }
 
-#define HECTOR_ENUM2_CASE(name) \
-  case v2::name:                \
-    return Json(#name);
-
 Json J(v2::JobState v) {
   switch (v) {
     HECTOR_ENUM2_CASE(kJobQueued)
@@ -176,8 +174,6 @@ Json J(v2::JobPayload v) {
   }
   return Unknown(static_cast<int>(v));
 }
-#undef HECTOR_ENUM2_CASE
-
 Json J(v1::EquilibriumProblem v) {
   switch (v) {
     HECTOR_ENUM_CASE(kProblemHP)
@@ -186,7 +182,9 @@ Json J(v1::EquilibriumProblem v) {
   return Unknown(static_cast<int>(v));
 }
 
+#undef HECTOR_ENUM2_CASE
 #undef HECTOR_ENUM_CASE
+#undef HECTOR_ENUM_CASE_IN
 
 // One line per IDL field, in IDL order.
 #define F(name) j[#name] = J(s.name())

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "hector/common/clock.hpp"
 #include "hector/dds/participant.hpp"
 
 namespace hector::client {
@@ -71,8 +72,8 @@ struct JobClientOptions {
 
 /// The orchestrator a job id names (the part before its last '/').
 std::string OrchestratorOf(const std::string& job);
-/// ISO 8601 UTC with milliseconds of a Unix epoch time in ms.
-std::string IsoUtc(std::int64_t ms);
+/// ISO 8601 UTC with milliseconds of a Unix epoch time in ms (the store's format).
+using hector::IsoUtc;
 
 class JobClient {
  public:

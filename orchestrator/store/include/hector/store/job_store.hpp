@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "hector/common/clock.hpp"
+
 struct sqlite3;
 
 namespace hector::store {
@@ -153,9 +155,8 @@ class QueueFull : public StoreError {
   using StoreError::StoreError;
 };
 
-/// Milliseconds since the Unix epoch (UTC), the store's clock.
-std::int64_t NowMs();
-/// ISO 8601 UTC with milliseconds: "2026-12-17T07:01:09.123Z".
-std::string IsoUtc(std::int64_t ms);
+/// The store's clock: milliseconds since the Unix epoch (UTC), printed as ISO 8601 UTC.
+using hector::IsoUtc;
+using hector::NowMs;
 
 }  // namespace hector::store
