@@ -27,6 +27,9 @@ packages=(
   pybind11-dev python3-dev
   # mission time-history plots (hector run --plots): SVG/PNG through gnuplot
   gnuplot-nox
+  # multi-host tests (issue 16): iproute2 network namespaces on a bridge, nftables to block
+  # multicast inside them, tcpdump to capture the bridge (the encryption check), util-linux nsenter
+  iproute2 nftables tcpdump util-linux
 )
 
 missing=()

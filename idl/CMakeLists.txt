@@ -32,7 +32,8 @@ set(HECTOR_PROTO_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/hector/proto/combustor.proto
   ${CMAKE_CURRENT_SOURCE_DIR}/hector/proto/study.proto
   ${CMAKE_CURRENT_SOURCE_DIR}/hector/proto/bundle.proto
-  ${CMAKE_CURRENT_SOURCE_DIR}/hector/proto/result.proto)
+  ${CMAKE_CURRENT_SOURCE_DIR}/hector/proto/result.proto
+  ${CMAKE_CURRENT_SOURCE_DIR}/hector/proto/launch.proto)
 add_library(hector_proto STATIC)
 set(proto_out ${PROJECT_BINARY_DIR}/generated/proto)
 file(MAKE_DIRECTORY ${proto_out})

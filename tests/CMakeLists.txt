@@ -55,6 +55,7 @@ hector_gtest(status_convert_test unit SOURCES unit/status_convert_test.cpp LIBS 
 hector_gtest(interface_lock_test unit SOURCES unit/interface_lock_test.cpp LIBS hector_common)
 hector_gtest(profiles_test unit SOURCES unit/profiles_test.cpp LIBS hector_dds)
 hector_gtest(config_errors_test unit SOURCES unit/config_errors_test.cpp LIBS hector_config)
+hector_gtest(launch_plan_test unit SOURCES unit/launch_plan_test.cpp LIBS hector_config)
 hector_gtest(dependency_rule_test unit SOURCES unit/dependency_rule_test.cpp)
 hector_gtest(cli_validate_test unit SOURCES unit/cli_validate_test.cpp)
 hector_gtest(foca_test unit SOURCES unit/foca_test.cpp LIBS hector_common)

@@ -7,7 +7,7 @@ target_link_libraries(hector PRIVATE hector_config hector_mission_config hector_
 target_sources(hector PRIVATE engine_command.cpp)
 target_link_libraries(hector PRIVATE hector_engine_node hector_engine_config)
 target_sources(hector PRIVATE run_command.cpp orchestrator_session.cpp study_session.cpp service_launcher.cpp trim_calibrate_command.cpp performance_command.cpp
-  payload_range_command.cpp jobs_command.cpp sweep_command.cpp)
+  payload_range_command.cpp jobs_command.cpp sweep_command.cpp launch_command.cpp)
 target_link_libraries(hector PRIVATE hector_mission_job hector_mission_report hector_job_client
   hector_result_json)
 hector_target_warnings(hector)

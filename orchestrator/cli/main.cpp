@@ -29,6 +29,7 @@ int Main(int argc, char** argv) {
   cli::AddPayloadRangeCommand(app, flags, run);
   cli::AddJobCommands(app, flags, run);
   cli::AddSweepCommand(app, flags, run);
+  cli::AddLaunchCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

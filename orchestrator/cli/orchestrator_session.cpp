@@ -94,7 +94,7 @@ ServiceSession OpenServices(const std::string& mode, int replicas, const dds::Co
     char tmpl[] = "/tmp/hector-run-XXXXXX";
     const char* dir = mkdtemp(tmpl);
     if (dir == nullptr) throw std::runtime_error("cannot create a run log directory in /tmp");
-    s.launcher = std::make_unique<ServiceLauncher>(s.use, dir);
+    s.launcher = std::make_unique<ServiceLauncher>(s.use, dir, /*remove_logs=*/true);
     for (const auto& role : roles) {
       const int n = role == "orchestrator" ? 1 : std::max(1, replicas);
       for (int i = 0; i < n; ++i) {

@@ -1,37 +1,22 @@
 #include "service_launcher.hpp"
 
-#include <fcntl.h>
 #include <signal.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
-#include <unistd.h>
+
+#include <filesystem>
 
 #include <set>
 #include <stdexcept>
 #include <thread>
 
 #include "hector/common/paths.hpp"
+#include "hector/common/spawn.hpp"
 #include "hector/dds/node_lister.hpp"
 
 namespace hector::cli {
 
-namespace {
-
-bool Reap(pid_t pid, std::chrono::milliseconds wait) {
-  const auto deadline = std::chrono::steady_clock::now() + wait;
-  while (true) {
-    int status = 0;
-    pid_t r = waitpid(pid, &status, WNOHANG);
-    if (r == pid || (r < 0 && errno == ECHILD)) return true;
-    if (std::chrono::steady_clock::now() >= deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-}
-
-}  // namespace
-
-ServiceLauncher::ServiceLauncher(dds::CommonFlags flags, std::string log_dir)
-    : flags_(std::move(flags)), log_dir_(std::move(log_dir)) {}
+ServiceLauncher::ServiceLauncher(dds::CommonFlags flags, std::string log_dir, bool remove_logs)
+    : flags_(std::move(flags)), log_dir_(std::move(log_dir)), remove_logs_(remove_logs) {}
 
 ServiceLauncher::~ServiceLauncher() { Stop(); }
 
@@ -52,36 +37,19 @@ const LaunchedService& ServiceLauncher::Start(const LaunchSpec& spec) {
     argv.push_back("--profile");
     argv.push_back(flags_.profile);
   }
+  if (!flags_.discovery_server.empty()) {
+    argv.push_back("--discovery-server");
+    argv.push_back(flags_.discovery_server);
+  }
   argv.insert(argv.end(), spec.extra.begin(), spec.extra.end());
   LaunchedService s;
   s.role = spec.role;
   s.log_path = log_dir_ + "/" + spec.role + "-" + std::to_string(services_.size()) + ".log";
-  const std::string workdir = ExecutableDir().string();
-  const pid_t parent = getpid();
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("cannot start the " + spec.role + " service: fork failed");
-  if (pid == 0) {
-    setpgid(0, 0);
-    prctl(PR_SET_PDEATHSIG, SIGTERM);
-    if (getppid() != parent) _exit(127);
-    sigset_t none;
-    sigemptyset(&none);
-    sigprocmask(SIG_SETMASK, &none, nullptr);
-    if (chdir(workdir.c_str()) != 0) _exit(127);
-    const int in = open("/dev/null", O_RDONLY);
-    const int out = open("/dev/null", O_WRONLY);
-    const int err = open(s.log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (in < 0 || out < 0 || err < 0) _exit(127);
-    dup2(in, 0);
-    dup2(out, 1);
-    dup2(err, 2);
-    std::vector<char*> args;
-    for (auto& a : argv) args.push_back(a.data());
-    args.push_back(nullptr);
-    execv(args[0], args.data());
-    _exit(127);
-  }
-  setpgid(pid, pid);
+  SpawnOptions o;
+  o.argv = std::move(argv);
+  o.workdir = ExecutableDir().string();
+  o.stderr_path = s.log_path;
+  const pid_t pid = Spawn(o);
   s.pid = pid;
   services_.push_back(s);
   return services_.back();
@@ -120,18 +88,23 @@ int ServiceLauncher::Stop() {
   for (const auto& s : services_) kill(-s.pid, SIGINT);
   std::vector<pid_t> left;
   const auto grace_end = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+  bool clean = true;
   for (const auto& s : services_) {
     auto remaining = std::chrono::duration_cast<std::chrono::milliseconds>(
         grace_end - std::chrono::steady_clock::now());
-    if (!Reap(s.pid, std::max(remaining, std::chrono::milliseconds(0)))) left.push_back(s.pid);
-  }
-  for (pid_t p : left) kill(-p, SIGTERM);
-  for (pid_t p : left) {
-    if (!Reap(p, std::chrono::seconds(2))) {
-      kill(-p, SIGKILL);
-      Reap(p, std::chrono::seconds(2));
-      ++killed;
+    const auto status = ReapWithin(s.pid, std::max(remaining, std::chrono::milliseconds(0)));
+    if (!status) {
+      left.push_back(s.pid);
+    } else if (!WIFEXITED(*status) || WEXITSTATUS(*status) != 0) {
+      clean = false;
     }
+  }
+  for (pid_t p : left) {
+    if (StopProcessGroup(p, std::chrono::seconds(2))) ++killed;
+  }
+  if (!services_.empty() && remove_logs_ && clean && left.empty()) {
+    std::error_code ec;
+    std::filesystem::remove_all(log_dir_, ec);  // a clean run leaves nothing in /tmp
   }
   services_.clear();
   return killed;

@@ -1,9 +1,9 @@
 #pragma once
 // Private service sets for `hector run --services private|auto` (architecture §1 "How `hector
-// run` gets services"): children start from the directory of the `hector` executable, each in
-// its own process group with a parent-death signal, stderr to a run log; they count as ready on
-// NodeStatus.state == ready (timeout naming the service); they stop SIGINT → SIGTERM (3 s) →
-// SIGKILL (2 s).
+// run` gets services"): children start (posix_spawn, hector/common/spawn.hpp) from the directory
+// of the `hector` executable, each in its own process group, asking for SIGTERM at the parent's
+// death, stderr to a run log; they count as ready on NodeStatus.state == ready (timeout naming
+// the service); they stop SIGINT → SIGTERM (3 s) → SIGKILL (2 s); a clean stop removes the logs.
 #include <sys/types.h>
 
 #include <chrono>
@@ -29,7 +29,9 @@ struct LaunchedService {
 class ServiceLauncher {
  public:
   /// `flags` gives the domain, namespace and profile the children use; `log_dir` their stderr.
-  ServiceLauncher(dds::CommonFlags flags, std::string log_dir);
+  /// With `remove_logs`, Stop() removes `log_dir` when every child stopped cleanly (exit 0 on
+  /// SIGINT); otherwise it stays for the user to read.
+  ServiceLauncher(dds::CommonFlags flags, std::string log_dir, bool remove_logs = false);
   ~ServiceLauncher();  // Stop()
   ServiceLauncher(const ServiceLauncher&) = delete;
   ServiceLauncher& operator=(const ServiceLauncher&) = delete;
@@ -48,6 +50,7 @@ class ServiceLauncher {
  private:
   dds::CommonFlags flags_;
   std::string log_dir_;
+  bool remove_logs_ = false;
   std::vector<LaunchedService> services_;
 };
 

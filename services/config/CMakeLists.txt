@@ -7,6 +7,8 @@ add_library(hector_config STATIC
   src/validators.cpp
   src/study_validators.cpp
   src/sweep.cpp
+  src/launch.cpp
+  src/launch_validators.cpp
   src/mass_model.cpp)
 target_include_directories(hector_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hector_config PUBLIC hector_common hector_proto)

@@ -23,5 +23,9 @@ void ValidatePayloadRangeStudy(const google::protobuf::Message& message, Checker
 /// with values or a grid (not both), every value in its range and leaving a mission that
 /// validates, at most 10000 points.
 void ValidateSweepStudy(const google::protobuf::Message& message, Checker& c);
+/// A launch document (hector.doc.Launch, launch.proto): hosts named once, reached one way, known
+/// roles, unique instance names, a discovery server on a host with an address, bounded restart
+/// policy and timeouts.
+void ValidateLaunch(const google::protobuf::Message& message, Checker& c);
 
 }  // namespace hector::config

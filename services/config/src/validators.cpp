@@ -14,6 +14,7 @@
 #include "hector/proto/aircraft.pb.h"
 #include "hector/proto/document.pb.h"
 #include "hector/proto/mission.pb.h"
+#include "hector/proto/launch.pb.h"
 #include "hector/proto/study.pb.h"
 #include "study_validators.hpp"
 #include "hector/common/units.hpp"
@@ -582,6 +583,8 @@ const std::map<std::string, DocumentType>& DocumentTypes() {
        {"payload-range-study", doc::PayloadRangeStudy::descriptor(), ValidatePayloadRangeStudy}},
       {doc::SweepStudy::descriptor()->full_name(),
        {"sweep-study", doc::SweepStudy::descriptor(), ValidateSweepStudy}},
+      {doc::Launch::descriptor()->full_name(),
+       {"launch", doc::Launch::descriptor(), ValidateLaunch}},
   };
   return kTypes;
 }

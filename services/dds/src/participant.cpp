@@ -1,6 +1,10 @@
 #include "hector/dds/participant.hpp"
 
+#include <arpa/inet.h>
+#include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/builtin/data/ReaderProxyData.h>
+#include <fastrtps/utils/IPLocator.h>
+#include <netdb.h>
 #include <fastdds/rtps/builtin/data/WriterProxyData.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
@@ -35,6 +39,75 @@ void ParticipantOptions::Validate() const {
     throw ConfigError({"participant"}, "role/instance", role + "/" + instance_id,
                       "role and instance id must be set");
   }
+}
+
+std::string DiscoveryServerAddress::guid_prefix() const {
+  char text[48];
+  std::snprintf(text, sizeof text, "44.53.%02x.5f.45.50.52.4f.53.49.4d.41", id & 0xff);
+  return text;
+}
+
+namespace {
+
+std::string ResolveIpv4(const std::string& host, const std::string& whole) {
+  in_addr addr{};
+  if (inet_pton(AF_INET, host.c_str(), &addr) == 1) return host;
+  addrinfo hints{};
+  hints.ai_family = AF_INET;
+  addrinfo* found = nullptr;
+  if (getaddrinfo(host.c_str(), nullptr, &hints, &found) != 0 || found == nullptr) {
+    throw ConfigError({"--discovery-server"}, "discovery-server", "\"" + whole + "\"",
+                      "HOST is an IPv4 address or a name that resolves to one (\"" + host +
+                          "\" does not)");
+  }
+  char text[INET_ADDRSTRLEN];
+  inet_ntop(AF_INET, &reinterpret_cast<sockaddr_in*>(found->ai_addr)->sin_addr, text, sizeof text);
+  freeaddrinfo(found);
+  return text;
+}
+
+int ParsePart(const std::string& digits, int lo, int hi, const std::string& whole,
+              const std::string& what) {
+  int value = -1;
+  const bool ok = !digits.empty() && digits.size() <= 5 &&
+                  digits.find_first_not_of("0123456789") == std::string::npos &&
+                  (value = std::stoi(digits)) >= lo && value <= hi;
+  if (!ok) {
+    throw ConfigError({"--discovery-server"}, "discovery-server", "\"" + whole + "\"",
+                      what + " is an integer in " + std::to_string(lo) + ".." + std::to_string(hi) +
+                          " ([ID@]HOST[:PORT], e.g. 0@10.0.0.1:11811)");
+  }
+  return value;
+}
+
+}  // namespace
+
+std::vector<DiscoveryServerAddress> ParseDiscoveryServers(const std::string& text) {
+  std::vector<DiscoveryServerAddress> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string item = text.substr(start, comma - start);
+    start = comma + 1;
+    DiscoveryServerAddress a;
+    std::string rest = item;
+    if (const auto at = rest.find('@'); at != std::string::npos) {
+      a.id = ParsePart(rest.substr(0, at), 0, 255, item, "ID");
+      rest = rest.substr(at + 1);
+    }
+    if (const auto colon = rest.rfind(':'); colon != std::string::npos) {
+      a.port = ParsePart(rest.substr(colon + 1), 1, 65535, item, "PORT");
+      rest = rest.substr(0, colon);
+    }
+    if (rest.empty()) {
+      throw ConfigError({"--discovery-server"}, "discovery-server", "\"" + item + "\"",
+                        "[ID@]HOST[:PORT] names a host (e.g. 10.0.0.1:11811)");
+    }
+    a.host = ResolveIpv4(rest, item);
+    out.push_back(a);
+    if (comma == text.size()) break;
+  }
+  return out;
 }
 
 class Participant::Listener final : public fdds::DomainParticipantListener {
@@ -188,6 +261,25 @@ Participant::Participant(ParticipantOptions options)
                               ReturnCode_t::RETCODE_OK) {
     throw ConfigError({options_.profile}, "participant profile", kParticipantProfile,
                       "must be defined");
+  }
+  if (!options_.discovery_server.empty()) {
+    // A discovery server given on the command line (or by `hector launch`) replaces whatever
+    // discovery the profile configures; the profile still gives the transports.
+    auto& discovery = qos.wire_protocol().builtin.discovery_config;
+    discovery.discoveryProtocol = options_.monitor ? rtps::DiscoveryProtocol_t::SUPER_CLIENT
+                                                   : rtps::DiscoveryProtocol_t::CLIENT;
+    discovery.m_DiscoveryServers.clear();
+    for (const auto& server : ParseDiscoveryServers(options_.discovery_server)) {
+      rtps::RemoteServerAttributes remote;
+      remote.ReadguidPrefix(server.guid_prefix().c_str());
+      rtps::Locator_t locator;
+      eprosima::fastrtps::rtps::IPLocator::setIPv4(locator, server.host);
+      locator.port = static_cast<std::uint32_t>(server.port);
+      locator.kind = LOCATOR_KIND_UDPv4;
+      remote.metatrafficUnicastLocatorList.push_back(locator);
+      discovery.m_DiscoveryServers.push_back(remote);
+    }
+    discovery.discoveryServer_client_syncperiod = eprosima::fastrtps::Duration_t(0, 100000000);
   }
   qos.name(options_.instance_id);
   auto& props = qos.properties().properties();

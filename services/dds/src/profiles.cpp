@@ -19,6 +19,11 @@ std::filesystem::path LoadProfiles(const std::string& user_profile) {
   std::lock_guard lock(mutex);
   std::filesystem::path path =
       user_profile.empty() ? DefaultProfilePath() : std::filesystem::path(user_profile);
+  // A bare name (lan, peers, discovery-server, …) is a shipped profile: <share>/profiles/NAME.xml.
+  if (!user_profile.empty() && user_profile.find('/') == std::string::npos &&
+      path.extension() != ".xml") {
+    path = ShareDir() / "profiles" / (user_profile + ".xml");
+  }
   if (!loaded.empty()) {
     if (loaded != path) {
       throw ConfigError({path.string()}, "--profile", path.string(),

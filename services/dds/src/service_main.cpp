@@ -9,6 +9,7 @@
 #include "hector/common/errors.hpp"
 #include "hector/common/identity.hpp"
 #include "hector/common/logging.hpp"
+#include "hector/common/spawn.hpp"
 #include "hector/dds/common_flags.hpp"
 #include "hector/dds/node_status_publisher.hpp"
 #include "hector/dds/shutdown.hpp"
@@ -29,6 +30,10 @@ void AddCommonFlags(CLI::App& app, CommonFlags& flags) {
                  "trace|debug|info|warn|error|critical|off (logs go to stderr)")
       ->envname("HECTOR_LOG_LEVEL")
       ->capture_default_str();
+  app.add_option("--discovery-server", flags.discovery_server,
+                 "[ID@]HOST[:PORT] of a fast-discovery-server (default port 11811, id 0): this "
+                 "process becomes its CLIENT (monitors: SUPER_CLIENT) whatever the profile says")
+      ->envname("HECTOR_DISCOVERY_SERVER");
 }
 
 ParticipantOptions ToParticipantOptions(const CommonFlags& flags, std::string role,
@@ -37,12 +42,14 @@ ParticipantOptions ToParticipantOptions(const CommonFlags& flags, std::string ro
   options.domain_id = flags.domain_id;
   options.namespace_name = flags.namespace_name;
   options.profile = flags.profile;
+  options.discovery_server = flags.discovery_server;
   options.role = std::move(role);
   options.instance_id = std::move(instance_id);
   return options;
 }
 
 int RunService(int argc, char** argv, const ServiceSpec& spec) {
+  StopWithParentIfAsked();  // a child of `hector launch` or `hector run --services private`
   ShutdownSignal shutdown;  // first: every later thread inherits the blocked signal mask
   CLI::App app{spec.description, "hector-" + spec.role};
   CommonFlags flags;

@@ -12,9 +12,12 @@ struct CommonFlags {
   std::string namespace_name = "default";
   std::string profile;      // empty = <share>/profiles/localhost.xml
   std::string log_level = "info";
+  /// `[ID@]HOST[:PORT]` of a Fast DDS discovery server (fast-discovery-server -i ID, default
+  /// port 11811); empty = the profile's discovery (ParticipantOptions::discovery_server).
+  std::string discovery_server;
 };
 
-/// Adds --domain-id --namespace --profile --log-level to `app` (and, through fallthrough, accepts
+/// Adds --domain-id --namespace --profile --log-level --discovery-server to `app` (and, through fallthrough, accepts
 /// them after any subcommand).
 void AddCommonFlags(CLI::App& app, CommonFlags& flags);
 

@@ -8,6 +8,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "hector/dds/discovery_graph.hpp"
 
@@ -24,9 +25,23 @@ struct ParticipantOptions {
   /// A monitor (topic / node commands): uses the profile's hector_participant_monitor when the
   /// loaded profile defines one (discovery server: SUPER_CLIENT), else hector_participant.
   bool monitor = false;
+  /// `[ID@]HOST[:PORT]` (comma-separated for several): overrides the profile's discovery with a
+  /// Fast DDS discovery server — CLIENT, or SUPER_CLIENT for a monitor — so one profile file
+  /// serves every deployment and `hector launch` points everyone at the server it starts.
+  std::string discovery_server;
   /// Throws ConfigError on a domain outside 0..232 or an empty role/instance/namespace.
   void Validate() const;
 };
+
+/// One discovery server of ParticipantOptions::discovery_server.
+struct DiscoveryServerAddress {
+  int id = 0;                 // fast-discovery-server -i (0..255): the server's GUID prefix
+  std::string host;           // IPv4 address (a name is resolved once)
+  int port = 11811;
+  std::string guid_prefix() const;   // 44.53.<id>.5f.45.50.52.4f.53.49.4d.41
+};
+/// Parses `[ID@]HOST[:PORT][,…]`; throws ConfigError naming the field, the value and the rule.
+std::vector<DiscoveryServerAddress> ParseDiscoveryServers(const std::string& text);
 
 /// One DomainParticipant per process (RAII), created from the built-in QoS plus the user profile,
 /// with the hector identity in its name and properties, one publisher and one subscriber in the
