@@ -87,6 +87,17 @@ target_link_libraries(hector-job-bench PRIVATE hector_test_support hector_job_cl
 hector_target_warnings(hector-job-bench)
 add_dependencies(hector-job-bench hector hector-trim hector-engine hector-emissions hector-orchestrator)
 
+# Multi-host (issue 16): three network namespaces on a bridge, multicast blocked, a launch document
+# over them, the PATM from host 2, the engine killed and restarted, everything stopped and clean.
+# Root only (CI runs as root); the fixture removes namespaces a killed run left.
+add_test(NAME fixture.netns_cleanup COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/clean_netns.sh)
+set_tests_properties(fixture.netns_cleanup PROPERTIES FIXTURES_CLEANUP netns LABELS "integration")
+add_test(NAME integration.MultiHost.ThreeHostsLaunchPatmRestartAndCleanStop
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/multihost_test.sh
+                 ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR} 22)
+set_tests_properties(integration.MultiHost.ThreeHostsLaunchPatmRestartAndCleanStop PROPERTIES
+  LABELS integration TIMEOUT 300 RUN_SERIAL TRUE FIXTURES_REQUIRED "dds;netns")
+
 # `make package`: the .deb's contents, dependencies and units (tests/unit/package_test.sh).
 add_test(NAME unit.Package.DebHasTheExecutablesProfilesDataModuleAndUnits
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/package_test.sh ${PROJECT_BINARY_DIR} ${HECTOR_BUILD_PYTHON})

@@ -349,7 +349,7 @@ class Launcher {
             std::fprintf(stderr, "launch: %s\n", e.what());
           }
         }
-        kill(-r.pid, SIGTERM);
+        kill(-r.pid, r.plan->stop_signal);
         stopping.push_back(&r);
       }
       const auto start = Clock::now();
@@ -370,13 +370,26 @@ class Launcher {
         r->state = Running::State::kExited;
       }
     }
-    for (const auto& h : plan_.hosts) CleanSharedMemory(h);
+    for (const auto& h : plan_.hosts) CleanSharedMemory(h, /*final=*/true);
   }
 
-  /// `fastdds shm clean` on the host (it leaves the segments of live processes alone).
-  void CleanSharedMemory(const config::LaunchHostPlan& host) {
+  /// `fastdds shm clean` on the host (it leaves the segments of live processes alone). When
+  /// every process of the launch on the host has stopped (`final`), also the port files of the
+  /// launch's domain that have no listener lock (`_el`): a process that sent to a port and was
+  /// SIGKILLed keeps it referenced, so the port outlives its listener and `shm clean` (which
+  /// judges ports by that lock) leaves it (measured with Fast DDS 2.9.1).
+  void CleanSharedMemory(const config::LaunchHostPlan& host, bool final = false) {
     SpawnOptions o;
-    o.argv = host.Wrap({"fastdds", "shm", "clean"});
+    std::string script = "fastdds shm clean";
+    if (final) {
+      const int first = 7400 + 250 * plan_.domain_id;
+      script += "; cd /dev/shm && for f in fastrtps_port*; do n=${f#fastrtps_port}; "
+                "case $n in *[!0-9]*|'') continue;; esac; "
+                "if [ \"$n\" -ge " + std::to_string(first) + " ] && [ \"$n\" -le " +
+                std::to_string(first + 249) + " ] && [ ! -e \"${f}_el\" ]; then "
+                "rm -f \"$f\" \"sem.${f}_mutex\" && echo \"orphan port $n removed\"; fi; done";
+    }
+    o.argv = host.Wrap({"sh", "-c", script});
     o.search_path = true;
     o.stdout_path = log_dir_ + "/" + host.name + "-shm-clean.log";
     o.stderr_path = o.stdout_path;

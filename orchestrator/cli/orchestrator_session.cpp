@@ -3,6 +3,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 
 #include <chrono>
@@ -21,15 +22,26 @@ namespace hector::cli {
 
 namespace {
 
-/// Roles with at least one ready, compatible node in the participant's namespace.
-std::set<std::string> ReadyRoles(dds::Participant& participant, std::chrono::milliseconds wait) {
+/// Roles with at least one ready, compatible node in the participant's namespace. A partial set
+/// (some hector nodes found, a wanted role not yet) keeps listing until `partial_wait`: behind a
+/// discovery server, participants arrive in batches and the first stable picture can lack one.
+std::set<std::string> ReadyRoles(dds::Participant& participant, std::chrono::milliseconds wait,
+                                 const std::vector<std::string>& wanted,
+                                 std::chrono::milliseconds partial_wait) {
+  const auto deadline = std::chrono::steady_clock::now() + partial_wait;
   dds::NodeListOptions o;
   o.timeout = wait;
   std::set<std::string> roles;
-  for (const auto& n : dds::ListNodes(participant, o)) {
-    if (n.state == "ready" && n.compatible && !n.stale) roles.insert(n.role);
+  while (true) {
+    const auto nodes = dds::ListNodes(participant, o);
+    for (const auto& n : nodes) {
+      if (n.state == "ready" && n.compatible && !n.stale) roles.insert(n.role);
+    }
+    const bool all = std::all_of(wanted.begin(), wanted.end(),
+                                 [&](const std::string& r) { return roles.count(r) != 0; });
+    if (all || nodes.empty() || std::chrono::steady_clock::now() >= deadline) return roles;
+    o.timeout = std::chrono::milliseconds(1000);
   }
-  return roles;
 }
 
 }  // namespace
@@ -74,7 +86,8 @@ ServiceSession OpenServices(const std::string& mode, int replicas, const dds::Co
   bool start_private = mode == "private";
   if (mode != "private") {
     make_participant();
-    auto ready = ReadyRoles(*s.participant, std::chrono::milliseconds(2000));
+    auto ready = ReadyRoles(*s.participant, std::chrono::milliseconds(2000), roles,
+                            std::chrono::milliseconds(6000));
     std::string missing;
     for (const auto& r : roles) {
       if (ready.count(r) == 0) missing += " hector-" + r;

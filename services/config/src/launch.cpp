@@ -127,6 +127,7 @@ LaunchPlan PlanLaunch(const doc::Launch& launch, const std::string& document_dir
     p.role = "discovery-server";
     p.instance = "discovery-server";
     p.grace_period_s = 5.0;
+    p.stop_signal = 2;  // SIGINT
     p.argv = host.Wrap({"fast-discovery-server", "-i", std::to_string(d.id()), "-l", host.address,
                         "-p", std::to_string(port)});
     plan.processes.push_back(std::move(p));

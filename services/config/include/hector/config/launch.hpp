@@ -42,6 +42,9 @@ struct LaunchPlanProcess {
   std::vector<std::string> argv;      // what is spawned (prefix / ssh included)
   std::vector<std::pair<std::string, std::string>> environment;  // added to the spawn env
   double grace_period_s = 10.0;
+  /// The signal that asks it to stop: SIGTERM for hector services; SIGINT for
+  /// fast-discovery-server, which dies on SIGTERM without removing its shared memory.
+  int stop_signal = 15;
   std::string identity_dir;           // --identity given (security_dir/<role>), or ""
 };
 
