@@ -98,6 +98,12 @@ add_test(NAME integration.MultiHost.ThreeHostsLaunchPatmRestartAndCleanStop
 set_tests_properties(integration.MultiHost.ThreeHostsLaunchPatmRestartAndCleanStop PROPERTIES
   LABELS integration TIMEOUT 300 RUN_SERIAL TRUE FIXTURES_REQUIRED "dds;netns")
 
+add_test(NAME integration.MultiHost.PeersProfileDiscoversMoreThanFourParticipantsWithoutMulticast
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/peers_discovery_test.sh
+                 ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR} 23)
+set_tests_properties(integration.MultiHost.PeersProfileDiscoversMoreThanFourParticipantsWithoutMulticast
+  PROPERTIES LABELS integration TIMEOUT 120 RUN_SERIAL TRUE FIXTURES_REQUIRED "dds;netns")
+
 # `make package`: the .deb's contents, dependencies and units (tests/unit/package_test.sh).
 add_test(NAME unit.Package.DebHasTheExecutablesProfilesDataModuleAndUnits
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/package_test.sh ${PROJECT_BINARY_DIR} ${HECTOR_BUILD_PYTHON})

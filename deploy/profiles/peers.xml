@@ -1,15 +1,13 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- hector peers profile: networks without multicast. List every host that runs hector processes
      under initialPeersList (edit the addresses); maxInitialPeersRange 32 covers up to 32 hector
-     participants per host (the default 4 does not, fastdds-notes #19). -->
+     participants per host (the default 4 does not, fastdds-notes #19). UDPv4 only: with the SHM
+     transport the initial announcements to the 64 ports of the range filled the segments
+     ("Buffer is being invalidated") and the heartbeats of live services were lost (measured,
+     tests/integration/peers_discovery_test.sh). -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
-      <transport_descriptor>
-        <transport_id>hector_shm</transport_id>
-        <type>SHM</type>
-        <segment_size>8388608</segment_size>
-      </transport_descriptor>
       <transport_descriptor>
         <transport_id>hector_udp</transport_id>
         <type>UDPv4</type>
@@ -22,7 +20,6 @@
       <rtps>
         <useBuiltinTransports>false</useBuiltinTransports>
         <userTransports>
-          <transport_id>hector_shm</transport_id>
           <transport_id>hector_udp</transport_id>
         </userTransports>
         <builtin>

@@ -113,6 +113,7 @@ class Launcher {
   }
 
   int Run() {
+    const auto begin = Clock::now();
     int code = kExitOk;
     std::string why;
     for (auto stage : {LaunchPlanProcess::Stage::kDiscoveryServer, LaunchPlanProcess::Stage::kService,
@@ -122,8 +123,9 @@ class Launcher {
     }
     if (why.empty() && !shutdown_.requested()) {
       PrintTable();
-      std::fprintf(stderr, "launch: %zu processes ready; logs in %s; Ctrl-C stops them\n",
-                   running_.size(), log_dir_.c_str());
+      std::fprintf(stderr, "launch: %zu processes ready in %.2f s; logs in %s; Ctrl-C stops them\n",
+                   running_.size(), std::chrono::duration<double>(Clock::now() - begin).count(),
+                   log_dir_.c_str());
       why = Supervise();
     }
     if (!why.empty()) {

@@ -13,13 +13,12 @@ bin="${1:?bin dir}"
 src="${2:?source dir}"
 domain="${3:-22}"
 tag="$(( $$ % 100000 ))"
-prefix="hmh${tag}"
-bridge="hbr${tag}"
 ns_name="mh-${tag}"
 port=$(( 11800 + domain ))
 work="$(mktemp -d /tmp/hector-multihost-XXXXXX)"
 hosts=(1 2 3)
-declare -A holder
+# shellcheck source=../support/netns.sh
+source "$src/tests/support/netns.sh"
 
 fail() { echo "FAIL: $*" >&2; exit 1; }
 log() { echo "multihost: $*" >&2; }
@@ -29,52 +28,12 @@ cleanup() {
   if [[ -n "${launch_pid:-}" ]] && kill -0 "$launch_pid" 2>/dev/null; then
     kill -TERM "$launch_pid"; sleep 2; kill -KILL "$launch_pid" 2>/dev/null
   fi
-  for h in "${hosts[@]}"; do
-    local ns="${prefix}-${h}"
-    for p in $(ip netns pids "$ns" 2>/dev/null); do kill -KILL "$p" 2>/dev/null; done
-    ip netns del "$ns" 2>/dev/null
-    ip link del "${prefix}v${h}" 2>/dev/null
-  done
-  ip link del "$bridge" 2>/dev/null
+  netns_down
   [[ "${keep:-0}" == 1 ]] || rm -rf "$work"
 }
 trap cleanup EXIT
 
-[[ $(id -u) -eq 0 ]] || fail "needs root to create network namespaces (CI runs as root)"
-for tool in ip nft nsenter unshare; do
-  command -v "$tool" >/dev/null || fail "$tool is missing (deploy/install-deps.sh installs it)"
-done
-
-# ---------------------------------------------------------------- the three hosts on a bridge
-ip link add "$bridge" type bridge || fail "cannot create a bridge (no CAP_NET_ADMIN?)"
-ip link set "$bridge" up
-for h in "${hosts[@]}"; do
-  ns="${prefix}-${h}"
-  ip netns add "$ns" || fail "cannot create network namespace $ns"
-  ip link add "${prefix}v${h}" type veth peer name "${prefix}p${h}"
-  ip link set "${prefix}p${h}" netns "$ns"
-  ip link set "${prefix}v${h}" master "$bridge" up
-  ip -n "$ns" link set lo up
-  ip -n "$ns" addr add "10.203.0.${h}/24" dev "${prefix}p${h}"
-  ip -n "$ns" link set "${prefix}p${h}" up
-  # No multicast in or out: discovery must go through the discovery server.
-  ip netns exec "$ns" nft -f - <<EOF || fail "nft rules in $ns"
-table inet hector_mcast {
-  chain out { type filter hook output priority 0; ip daddr 224.0.0.0/4 drop; }
-  chain in { type filter hook input priority 0; ip daddr 224.0.0.0/4 drop; }
-}
-EOF
-  # The host's own /dev/shm and hostname, held by a process every command of the host joins.
-  ip netns exec "$ns" unshare --mount --uts --propagation private \
-    sh -c "mount -t tmpfs tmpfs /dev/shm && hostname host${h} && exec sleep 100000" 2>/dev/null &
-  holder[$h]=$!
-  disown "${holder[$h]}"  # killed by the clean-up: no job-control notice
-done
-sleep 0.5
-for h in "${hosts[@]}"; do
-  kill -0 "${holder[$h]}" 2>/dev/null || fail "the namespace holder of host $h died"
-done
-on_host() { local h="$1"; shift; nsenter --target "${holder[$h]}" --mount --uts --net -- "$@"; }
+netns_up "$tag" 3 --no-multicast || fail "cannot set up three hosts on a bridge (see above)"
 on_host 2 hostname | grep -qx host2 || fail "host 2 does not have its own hostname"
 
 # ---------------------------------------------------------------- the launch document
@@ -97,7 +56,7 @@ for h in "${hosts[@]}"; do
   cat >> "$work/three.textproto" <<EOF
 hosts {
   name: "h${h}" address: "10.203.0.${h}"
-  command_prefix: ["nsenter", "--target", "${holder[$h]}", "--mount", "--uts", "--net", "--"]
+  command_prefix: ["nsenter", "--target", "${NETNS_HOLDER[$h]}", "--mount", "--uts", "--net", "--"]
   ${procs}
 }
 EOF
@@ -106,15 +65,15 @@ done
 grep -q 'fast-discovery-server' "$work/plan.txt" || fail "the plan has no discovery server"
 
 # Not through on_host: a backgrounded function is a subshell, and $! must be launch itself.
-nsenter --target "${holder[1]}" --mount --uts --net -- "$bin/hector" launch "$work/three.textproto" \
+nsenter --target "${NETNS_HOLDER[1]}" --mount --uts --net -- "$bin/hector" launch "$work/three.textproto" \
   --log-dir "$work/logs" > "$work/launch.out" 2> "$work/launch.err" &
 launch_pid=$!
 for _ in $(seq 1 240); do
-  grep -q 'processes ready' "$work/launch.err" && break
+  grep -q "processes ready" "$work/launch.err" && break
   kill -0 "$launch_pid" 2>/dev/null || { keep=1; fail "launch ended: $(cat "$work/launch.err")"; }
   sleep 0.5
 done
-grep -q 'processes ready' "$work/launch.err" || { keep=1; fail "not ready in 120 s: $(cat "$work/launch.err")"; }
+grep -q "processes ready" "$work/launch.err" || { keep=1; fail "not ready in 120 s: $(cat "$work/launch.err")"; }
 log "ready: $(grep -c ' ready ' "$work/launch.out") rows"
 
 bus=(--profile lan --discovery-server "0@10.203.0.1:${port}" --domain-id "$domain" --namespace "$ns_name")
