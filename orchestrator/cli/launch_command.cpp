@@ -134,7 +134,12 @@ class Launcher {
     } else if (shutdown_.signal_number() != 0) {
       std::fprintf(stderr, "launch: signal %d: stopping\n", shutdown_.signal_number());
     }
-    StopAll();
+    const int unclean = StopAll();
+    if (unclean > 0) {
+      std::fprintf(stderr, "launch: %d process(es) did not stop cleanly (see above and their logs)\n",
+                   unclean);
+      if (code == kExitOk) code = kExitInvalid;
+    }
     return code;
   }
 
@@ -331,7 +336,9 @@ class Launcher {
     return "";
   }
 
-  void StopAll() {
+  /// Returns how many processes did not end with exit 0 within their grace period.
+  int StopAll() {
+    int unclean = 0;
     bus_.reset();
     for (auto stage : {LaunchPlanProcess::Stage::kOrchestrator, LaunchPlanProcess::Stage::kService,
                        LaunchPlanProcess::Stage::kDiscoveryServer}) {
@@ -362,7 +369,9 @@ class Launcher {
         if (auto status = ReapWithin(r->pid, left)) {
           kill(-r->pid, SIGKILL);
           r->last_exit = DescribeExitStatus(*status);
+          if (!WIFEXITED(*status) || WEXITSTATUS(*status) != 0) ++unclean;
         } else {
+          ++unclean;
           StopProcessGroup(r->pid, std::chrono::milliseconds(0));
           r->last_exit = "SIGKILL after its grace period";
         }
@@ -373,6 +382,7 @@ class Launcher {
       }
     }
     for (const auto& h : plan_.hosts) CleanSharedMemory(h, /*final=*/true);
+    return unclean;
   }
 
   /// `fastdds shm clean` on the host (it leaves the segments of live processes alone). When
