@@ -5,10 +5,15 @@
 #include <set>
 
 #include "hector/common/sha256.hpp"
+#include "sqlite_statement.hpp"
 
 namespace hector::store {
 
 namespace {
+
+using sqlite::Exec;
+using sqlite::Statement;
+using sqlite::Transaction;
 
 constexpr const char* kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS documents (
@@ -56,86 +61,6 @@ CREATE INDEX IF NOT EXISTS transitions_job ON transitions(job);
 constexpr const char* kJobColumns =
     "job, submission_id, kind, name, priority, state, bundle_sha256, result_sha256, "
     "submitted_at_ms, started_at_ms, finished_at_ms, points_done, points_total, message, failure";
-
-/// One prepared statement (finalized on scope exit) with typed binds.
-class Statement {
- public:
-  Statement(sqlite3* db, const std::string& sql) : db_(db) {
-    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s_, nullptr) != SQLITE_OK) {
-      throw StoreError("job store: cannot prepare '" + sql + "': " + sqlite3_errmsg(db));
-    }
-  }
-  ~Statement() { sqlite3_finalize(s_); }
-  Statement(const Statement&) = delete;
-  Statement& operator=(const Statement&) = delete;
-  Statement& Bind(int i, const std::string& v) {
-    sqlite3_bind_text(s_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
-    return *this;
-  }
-  Statement& Blob(int i, const std::string& v) {
-    sqlite3_bind_blob(s_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
-    return *this;
-  }
-  Statement& Bind(int i, std::int64_t v) {
-    sqlite3_bind_int64(s_, i, v);
-    return *this;
-  }
-  Statement& Null(int i) {
-    sqlite3_bind_null(s_, i);
-    return *this;
-  }
-  /// True while a row is available.
-  bool Step() {
-    const int rc = sqlite3_step(s_);
-    if (rc == SQLITE_ROW) return true;
-    if (rc == SQLITE_DONE) return false;
-    throw StoreError(std::string("job store: ") + sqlite3_errmsg(db_));
-  }
-  void Run() {
-    while (Step()) {
-    }
-  }
-  std::string Text(int c) const {
-    const auto* p = reinterpret_cast<const char*>(sqlite3_column_text(s_, c));
-    return p ? std::string(p, static_cast<std::size_t>(sqlite3_column_bytes(s_, c))) : std::string();
-  }
-  std::string Bytes(int c) const {
-    const auto* p = static_cast<const char*>(sqlite3_column_blob(s_, c));
-    return p ? std::string(p, static_cast<std::size_t>(sqlite3_column_bytes(s_, c))) : std::string();
-  }
-  std::int64_t Int(int c) const { return sqlite3_column_int64(s_, c); }
-  bool IsNull(int c) const { return sqlite3_column_type(s_, c) == SQLITE_NULL; }
-
- private:
-  sqlite3* db_;
-  sqlite3_stmt* s_ = nullptr;
-};
-
-void Exec(sqlite3* db, const std::string& sql) {
-  char* error = nullptr;
-  if (sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &error) != SQLITE_OK) {
-    std::string why = error ? error : "unknown error";
-    sqlite3_free(error);
-    throw StoreError("job store: '" + sql.substr(0, 60) + "': " + why);
-  }
-}
-
-/// BEGIN IMMEDIATE … COMMIT, rolled back when the scope is left by an exception.
-class Transaction {
- public:
-  explicit Transaction(sqlite3* db) : db_(db) { Exec(db_, "BEGIN IMMEDIATE"); }
-  ~Transaction() {
-    if (!done_) sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
-  }
-  void Commit() {
-    Exec(db_, "COMMIT");
-    done_ = true;
-  }
-
- private:
-  sqlite3* db_;
-  bool done_ = false;
-};
 
 JobRecord ReadJob(const Statement& s) {
   JobRecord j;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "hector/common/clock.hpp"
+#include "hector/store/store_error.hpp"
 
 struct sqlite3;
 
@@ -34,12 +35,8 @@ bool IsTerminal(JobState state);
 /// Nothing leaves a terminal state.
 bool IsLegalTransition(JobState from, JobState to);
 
-/// Store errors (open, corrupt, I/O) and refused operations (unknown job, illegal transition):
-/// the message names the job, the states and the rule.
-class StoreError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+// StoreError (store_error.hpp): open, corrupt, I/O, and refused operations (unknown job, illegal
+// transition); the message names the job, the states and the rule.
 
 struct JobRecord {
   std::string job;            // id: "<orchestrator instance>/<n>"
