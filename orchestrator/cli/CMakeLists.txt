@@ -10,5 +10,8 @@ target_sources(hector PRIVATE run_command.cpp orchestrator_session.cpp study_ses
   payload_range_command.cpp jobs_command.cpp sweep_command.cpp)
 target_link_libraries(hector PRIVATE hector_mission_job hector_mission_report hector_job_client
   hector_result_json)
+# `hector record` / `replay` (issue 16 item 5) and the helpers of the monitoring verbs.
+target_sources(hector PRIVATE record_command.cpp monitor_support.cpp)
+target_link_libraries(hector PRIVATE hector_record_file)
 hector_target_warnings(hector)
 install(TARGETS hector RUNTIME DESTINATION bin)

@@ -37,6 +37,8 @@ void AddPayloadRangeCommand(CLI::App& app, const dds::CommonFlags& flags, std::f
 /// `hector sweep FILE`: a sweep study (issue 15 item 1).
 void AddSweepCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
 void AddTopicCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
+/// `hector record [info]` and `hector replay` (issue 16 item 5).
+void AddRecordCommands(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
 /// submit, status (alias jobs), watch, cancel, results (issue 15).
 void AddJobCommands(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
 

@@ -24,6 +24,7 @@ int Main(int argc, char** argv) {
   cli::AddFocaCommand(app, run);
   cli::AddNodeCommand(app, flags, run);
   cli::AddTopicCommand(app, flags, run);
+  cli::AddRecordCommands(app, flags, run);
   cli::AddRunCommand(app, flags, run);
   cli::AddPerformanceCommand(app, flags, run);
   cli::AddPayloadRangeCommand(app, flags, run);

@@ -1,10 +1,11 @@
-// `hector topic list|info|echo|hz`: live monitoring of the bus (the ros2 topic verbs), from
+// `hector topic list|info|echo|hz|bw`: live monitoring of the bus (the ros2 topic verbs), from
 // endpoint discovery and the printer registry of the generated types. Data on stdout,
 // diagnostics on stderr.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fastdds/dds/subscriber/DataReader.hpp>
+#include <functional>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <iostream>
@@ -17,8 +18,8 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "monitor_support.hpp"
 #include "hector/common/errors.hpp"
-#include "hector/common/identity.hpp"
 #include "hector/dds/participant.hpp"
 #include "hector/dds/shutdown.hpp"
 #include "hector/dds/topic_monitor.hpp"
@@ -29,28 +30,9 @@ namespace hector::cli {
 namespace {
 
 namespace fdds = eprosima::fastdds::dds;
-using Clock = std::chrono::steady_clock;
+using Clock = MonitorClock;
+using dds::MonitorReader;
 using dds::OrderedJson;
-
-dds::ParticipantOptions CliParticipant(const dds::CommonFlags& flags) {
-  auto o = dds::ToParticipantOptions(flags, "cli", MakeInstanceId("cli", ""));
-  o.monitor = true;  // SUPER_CLIENT behind a discovery server (deploy/profiles/discovery-server.xml)
-  return o;
-}
-
-std::chrono::milliseconds Ms(double seconds) {
-  return std::chrono::milliseconds(static_cast<long>(std::llround(seconds * 1000.0)));
-}
-
-std::string Join(const std::vector<std::string>& v, const char* sep = ", ") {
-  std::string out;
-  for (const auto& s : v) out += (out.empty() ? "" : sep) + s;
-  return out;
-}
-
-std::string Where(const dds::CommonFlags& flags) {
-  return "namespace '" + flags.namespace_name + "' on domain " + std::to_string(flags.domain_id);
-}
 
 // --- YAML-like text rendering of a sample (ros2 topic echo style) ------------------------------
 
@@ -245,109 +227,16 @@ struct EchoArgs {
   bool once = false;
   std::string field;
   bool json = false;
+  bool full = false;  // arrays whole (default: the first kEchoMaxArrayElements, then a marker)
   double timeout_s = 5.0;
 };
 
-/// Waits for a writer of `topic` in the namespace (then 300 ms more, within the deadline, for
-/// its siblings, so the reader QoS fits all of them).
-std::vector<dds::DiscoveredEndpoint> WaitForWriters(const dds::Participant& participant,
-                                                    const dds::EndpointScope& scope,
-                                                    Clock::time_point deadline,
-                                                    const dds::ShutdownSignal& stop) {
-  const auto& graph = participant.graph();
-  auto writers = [&] {
-    std::vector<dds::DiscoveredEndpoint> out;
-    for (auto& e : graph.Endpoints()) {
-      if (scope.Matches(e)) out.push_back(std::move(e));
-    }
-    return out;
-  };
-  std::optional<Clock::time_point> first_seen;
-  for (;;) {
-    auto now = Clock::now();
-    auto found = writers();
-    if (!found.empty() && !first_seen) first_seen = now;
-    if (stop.requested() || now >= deadline ||
-        (first_seen && now - *first_seen >= std::chrono::milliseconds(300))) {
-      return found;
-    }
-    graph.WaitForEndpointChange(graph.EndpointGeneration(),
-                                std::min(deadline, now + std::chrono::milliseconds(50)));
-  }
+/// Text output: `… (N more)`; JSON: a string element `... N more` (stays valid JSON).
+OrderedJson Truncated(const OrderedJson& value, bool json) {
+  return dds::TruncateArrays(value, dds::kEchoMaxArrayElements, [json](std::size_t n) {
+    return json ? "... " + std::to_string(n) + " more" : "\u2026 (" + std::to_string(n) + " more)";
+  });
 }
-
-/// The registered type of a topic from its writers; prints the error and returns nullptr.
-const dds::TopicType* TypeOfWriters(const std::string& topic,
-                                    const std::vector<dds::DiscoveredEndpoint>& writers) {
-  std::set<std::string> names;
-  for (const auto& w : writers) names.insert(w.type_name);
-  if (names.size() != 1) {
-    std::fprintf(stderr, "hector topic: writers of '%s' disagree on the type: %s\n", topic.c_str(),
-                 Join({names.begin(), names.end()}).c_str());
-    return nullptr;
-  }
-  const auto* type = dds::FindTopicType(*names.begin());
-  if (type == nullptr) {
-    std::vector<std::string> known;
-    for (const auto& t : dds::TopicTypes()) known.push_back(t.type_name);
-    std::fprintf(stderr,
-                 "hector topic: topic '%s' has type '%s', which is not in the printer registry "
-                 "(registered: %s)\n",
-                 topic.c_str(), names.begin()->c_str(), Join(known).c_str());
-  }
-  return type;
-}
-
-/// A monitor reader of one topic (deleted with the object).
-class MonitorReader {
- public:
-  MonitorReader(dds::Participant& participant, const std::string& topic, const dds::TopicType& type,
-                const std::vector<dds::DiscoveredEndpoint>& writers, dds::ReaderPurpose purpose)
-      : participant_(participant), type_(type), support_(type.make_type_support()) {
-    auto* t = participant_.GetTopic(topic, support_);
-    auto qos = dds::MonitorReaderQos(participant_, topic, writers, purpose);
-    reader_ =
-        participant_.subscriber()->create_datareader(t, qos, nullptr, fdds::StatusMask::none());
-    if (reader_ == nullptr) {
-      throw ConfigError({topic}, "datareader", type.type_name,
-                        "Fast DDS must create the monitor reader (see the fastdds log lines)");
-    }
-    sample_ = support_.create_data();
-  }
-  ~MonitorReader() {
-    support_.delete_data(sample_);
-    if (participant_.subscriber()->delete_datareader(reader_) != ReturnCode_t::RETCODE_OK) {
-      std::fprintf(stderr, "hector topic: deleting the monitor reader failed\n");
-    }
-  }
-  MonitorReader(const MonitorReader&) = delete;
-  MonitorReader& operator=(const MonitorReader&) = delete;
-
-  fdds::DataReader* get() const { return reader_; }
-  /// Takes the next valid sample: true with `json` and `info` set; false when none is left.
-  /// Throws on a take error.
-  bool TakeNext(fdds::SampleInfo& info, OrderedJson* json) {
-    for (;;) {
-      auto rc = reader_->take_next_sample(sample_, &info);
-      if (rc == ReturnCode_t::RETCODE_NO_DATA) return false;
-      if (rc != ReturnCode_t::RETCODE_OK) {
-        throw std::runtime_error("take_next_sample on " +
-                                 reader_->get_topicdescription()->get_name() +
-                                 " failed (return code " + std::to_string(rc()) + ")");
-      }
-      if (!info.valid_data) continue;  // dispose / no-writers notification
-      if (json != nullptr) *json = type_.to_json(sample_);
-      return true;
-    }
-  }
-
- private:
-  dds::Participant& participant_;
-  const dds::TopicType& type_;
-  fdds::TypeSupport support_;
-  fdds::DataReader* reader_ = nullptr;
-  void* sample_ = nullptr;
-};
 
 int RunEcho(const dds::CommonFlags& flags, const EchoArgs& a) {
   dds::ShutdownSignal stop;  // before the participant: its threads inherit the blocked signals
@@ -361,7 +250,7 @@ int RunEcho(const dds::CommonFlags& flags, const EchoArgs& a) {
                  a.topic.c_str(), Where(flags).c_str(), a.timeout_s);
     return kExitTimeout;
   }
-  const auto* type = TypeOfWriters(a.topic, writers);
+  const auto* type = TypeOfWriters("topic echo", a.topic, writers);
   if (type == nullptr) return kExitInvalid;
   if (!a.field.empty()) {
     if (auto problem = dds::CheckFieldPath(*type, a.field); !problem.empty()) {
@@ -391,6 +280,11 @@ int RunEcho(const dds::CommonFlags& flags, const EchoArgs& a) {
           continue;
         }
       }
+      OrderedJson shown;
+      if (!a.full) {
+        shown = Truncated(*value, a.json);
+        value = &shown;
+      }
       if (a.json) {
         std::cout << value->dump() << std::endl;
       } else {
@@ -408,66 +302,44 @@ int RunEcho(const dds::CommonFlags& flags, const EchoArgs& a) {
   return kExitOk;
 }
 
-// --- hz ------------------------------------------------------------------------------------------
+// --- hz and bw: a counting reader per topic ------------------------------------------------------
 
-struct HzArgs {
-  std::vector<std::string> topics;
-  std::size_t window = 10000;
-  double timeout_s = 0.0;
-  bool json = false;
-};
-
-struct HzTopic {
+struct Watched {
   std::string name;
   std::unique_ptr<MonitorReader> reader;
-  dds::RateWindow window;
   bool failed = false;  // type not in the registry / disagreeing writers
 };
 
-void Report(const HzTopic& t, bool json) {
-  auto s = t.window.Compute();
-  if (!s) return;
-  if (json) {
-    OrderedJson j;
-    j["topic"] = t.name;
-    j["rate_hz"] = s->rate_hz;
-    j["period_mean_s"] = s->mean_s;
-    j["period_min_s"] = s->min_s;
-    j["period_max_s"] = s->max_s;
-    j["period_std_dev_s"] = s->std_dev_s;
-    j["window"] = s->periods;
-    j["messages"] = t.window.messages();
-    std::cout << j.dump() << std::endl;
-  } else {
-    std::printf("%s: average rate: %.3f Hz\n\tmin: %.3fs max: %.3fs std dev: %.5fs window: %zu\n",
-                t.name.c_str(), s->rate_hz, s->min_s, s->max_s, s->std_dev_s, s->periods);
-    std::fflush(stdout);
-  }
-}
-
-int RunHz(const dds::CommonFlags& flags, const HzArgs& a) {
+/// The loop of `hz` and `bw`: attaches a counting reader to each topic as soon as a writer
+/// appears (the first writers decide the reader QoS), passes every sample to `take` (topic
+/// index, reader, info), calls `report(false)` every second and `report(true)` at the end (after
+/// --timeout, or SIGINT/SIGTERM). `has_result(i)`: topic i has figures. Returns the exit code:
+/// kExitInvalid when a topic's type is unusable, kExitTimeout when no topic has figures.
+int WatchTopics(
+    const dds::CommonFlags& flags, const char* verb, std::vector<Watched>& topics, double timeout_s,
+    const std::function<void(std::size_t, MonitorReader&, const fdds::SampleInfo&)>& take,
+    const std::function<void(bool)>& report, const std::function<bool(std::size_t)>& has_result,
+    const std::function<std::uint64_t(std::size_t)>& messages) {
   dds::ShutdownSignal stop;  // before the participant: its threads inherit the blocked signals
   dds::Participant participant(CliParticipant(flags));
   auto start = Clock::now();
   std::optional<Clock::time_point> deadline;
-  if (a.timeout_s > 0) deadline = start + Ms(a.timeout_s);
-  std::vector<HzTopic> topics;
-  for (const auto& name : a.topics)
-    topics.push_back(HzTopic{name, nullptr, dds::RateWindow(a.window), false});
-
+  if (timeout_s > 0) deadline = start + Ms(timeout_s);
   auto next_report = start + std::chrono::seconds(1);
   fdds::SampleInfo info;
+  auto drain = [&] {
+    for (std::size_t i = 0; i < topics.size(); ++i) {
+      if (!topics[i].reader) continue;
+      while (topics[i].reader->TakeNext(info)) take(i, *topics[i].reader, info);
+    }
+  };
   while (!stop.requested() && (!deadline || Clock::now() < *deadline)) {
     for (auto& t : topics) {
       if (t.reader || t.failed) continue;
-      // Attach as soon as a writer appears; the first writers decide the reader QoS.
-      std::vector<dds::DiscoveredEndpoint> writers;
-      dds::EndpointScope scope{flags.namespace_name, false, t.name, true};
-      for (auto& e : participant.graph().Endpoints()) {
-        if (scope.Matches(e)) writers.push_back(std::move(e));
-      }
+      auto writers =
+          EndpointsIn(participant, dds::EndpointScope{flags.namespace_name, false, t.name, true});
       if (writers.empty()) continue;
-      const auto* type = TypeOfWriters(t.name, writers);
+      const auto* type = TypeOfWriters(verb, t.name, writers);
       if (type == nullptr) {
         t.failed = true;
         continue;
@@ -476,44 +348,130 @@ int RunHz(const dds::CommonFlags& flags, const HzArgs& a) {
                                                  dds::ReaderPurpose::kCount);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    for (auto& t : topics) {
-      if (!t.reader) continue;
-      while (t.reader->TakeNext(info, nullptr)) t.window.Add(info.source_timestamp.to_ns());
-    }
+    drain();
     if (Clock::now() >= next_report) {
       next_report += std::chrono::seconds(1);
-      for (const auto& t : topics) Report(t, a.json);
+      report(false);
     }
   }
-  for (auto& t : topics) {
-    if (t.reader) {
-      while (t.reader->TakeNext(info, nullptr)) t.window.Add(info.source_timestamp.to_ns());
-    }
-  }
-  bool any_rate = false;
+  drain();
+  report(true);
+  bool any_result = false;
   bool any_failed = false;
-  for (const auto& t : topics) {
+  for (std::size_t i = 0; i < topics.size(); ++i) {
+    const auto& t = topics[i];
     any_failed = any_failed || t.failed;
-    if (t.window.Compute()) {
-      any_rate = true;
-      Report(t, a.json);  // the final figures
+    if (has_result(i)) {
+      any_result = true;
     } else if (!t.failed) {
       double ran_s = std::chrono::duration<double>(Clock::now() - start).count();
-      std::fprintf(stderr, "hector topic hz: %s: %s within %.1f s in %s\n", t.name.c_str(),
-                   t.reader ? (std::to_string(t.window.messages()) + " message(s), no rate").c_str()
+      std::fprintf(stderr, "hector %s: %s: %s within %.1f s in %s\n", verb, t.name.c_str(),
+                   t.reader ? (std::to_string(messages(i)) + " message(s), no figures").c_str()
                             : "no writer",
                    ran_s, Where(flags).c_str());
     }
   }
   if (any_failed) return kExitInvalid;
-  if (!any_rate && !stop.requested()) return kExitTimeout;
+  if (!any_result && !stop.requested()) return kExitTimeout;
   return kExitOk;
+}
+
+struct HzArgs {
+  std::vector<std::string> topics;
+  std::size_t window = 10000;
+  double timeout_s = 0.0;
+  bool json = false;
+};
+
+void ReportHz(const std::string& name, const dds::RateWindow& window, bool json) {
+  auto s = window.Compute();
+  if (!s) return;
+  if (json) {
+    OrderedJson j;
+    j["topic"] = name;
+    j["rate_hz"] = s->rate_hz;
+    j["period_mean_s"] = s->mean_s;
+    j["period_min_s"] = s->min_s;
+    j["period_max_s"] = s->max_s;
+    j["period_std_dev_s"] = s->std_dev_s;
+    j["window"] = s->periods;
+    j["messages"] = window.messages();
+    std::cout << j.dump() << std::endl;
+  } else {
+    std::printf("%s: average rate: %.3f Hz\n\tmin: %.3fs max: %.3fs std dev: %.5fs window: %zu\n",
+                name.c_str(), s->rate_hz, s->min_s, s->max_s, s->std_dev_s, s->periods);
+    std::fflush(stdout);
+  }
+}
+
+int RunHz(const dds::CommonFlags& flags, const HzArgs& a) {
+  std::vector<Watched> topics;
+  std::vector<dds::RateWindow> windows;
+  for (const auto& name : a.topics) {
+    topics.push_back(Watched{name, nullptr, false});
+    windows.emplace_back(a.window);
+  }
+  return WatchTopics(
+      flags, "topic hz", topics, a.timeout_s,
+      [&](std::size_t i, MonitorReader&, const fdds::SampleInfo& info) {
+        windows[i].Add(info.source_timestamp.to_ns());
+      },
+      [&](bool) {
+        for (std::size_t i = 0; i < topics.size(); ++i) ReportHz(topics[i].name, windows[i], a.json);
+      },
+      [&](std::size_t i) { return windows[i].Compute().has_value(); },
+      [&](std::size_t i) { return windows[i].messages(); });
+}
+
+struct BwArgs {
+  std::string topic;
+  double window_s = 5.0;
+  double timeout_s = 0.0;
+  bool json = false;
+};
+
+void ReportBw(const std::string& name, const dds::BandwidthWindow& window, bool json) {
+  auto s = window.Compute();
+  if (!s) return;
+  if (json) {
+    OrderedJson j;
+    j["topic"] = name;
+    j["bytes_per_s"] = s->bytes_per_s;
+    j["messages_per_s"] = s->messages_per_s;
+    j["size_mean_bytes"] = s->mean_bytes;
+    j["size_min_bytes"] = s->min_bytes;
+    j["size_max_bytes"] = s->max_bytes;
+    j["window_messages"] = s->messages;
+    j["window_span_s"] = s->span_s;
+    j["messages"] = window.messages();
+    std::cout << j.dump() << std::endl;
+  } else {
+    std::printf("%s: %.1f B/s (%.3f msg/s) from %zu messages over %.2f s\n"
+                "\tmessage size mean: %.1f B min: %zu B max: %zu B\n",
+                name.c_str(), s->bytes_per_s, s->messages_per_s, s->messages, s->span_s,
+                s->mean_bytes, s->min_bytes, s->max_bytes);
+    std::fflush(stdout);
+  }
+}
+
+int RunBw(const dds::CommonFlags& flags, const BwArgs& a) {
+  std::vector<Watched> topics;
+  topics.push_back(Watched{a.topic, nullptr, false});
+  dds::BandwidthWindow window(a.window_s);
+  return WatchTopics(
+      flags, "topic bw", topics, a.timeout_s,
+      [&](std::size_t, MonitorReader& reader, const fdds::SampleInfo& info) {
+        window.Add(info.source_timestamp.to_ns(), reader.SerializeLast().size());
+      },
+      [&](bool) { ReportBw(a.topic, window, a.json); },
+      [&](std::size_t) { return window.Compute().has_value(); },
+      [&](std::size_t) { return window.messages(); });
 }
 
 }  // namespace
 
 void AddTopicCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run) {
-  auto* topic = app.add_subcommand("topic", "topics on the bus: list, info, echo, hz");
+  auto* topic = app.add_subcommand("topic", "topics on the bus: list, info, echo, hz, bw");
   topic->require_subcommand(1);
 
   auto list_args = std::make_shared<ListArgs>();
@@ -552,6 +510,9 @@ void AddTopicCommand(CLI::App& app, const dds::CommonFlags& flags, std::function
   echo->add_option("--field", echo_args->field,
                    "print only this field: a.b, with sequence indices as in points.0.status");
   echo->add_flag("--json", echo_args->json, "one JSON document per message (one per line)");
+  echo->add_flag("--full", echo_args->full,
+                 "print arrays whole (default: the first 8 elements, then '\u2026 (N more)', in "
+                 "JSON a string element '... N more')");
   echo->add_option("--timeout", echo_args->timeout_s,
                    "longest wait for a writer and the first message, seconds (exit 3 after it)")
       ->check(CLI::Range(0.1, 600.0))
@@ -573,6 +534,22 @@ void AddTopicCommand(CLI::App& app, const dds::CommonFlags& flags, std::function
   hz->add_flag("--json", hz_args->json, "one JSON line per report");
   hz->callback(
       [&run, &flags, hz_args] { run = [&flags, hz_args] { return RunHz(flags, *hz_args); }; });
+
+  auto bw_args = std::make_shared<BwArgs>();
+  auto* bw = topic->add_subcommand(
+      "bw", "bandwidth of a topic: bytes/s of the CDR-serialized samples, messages/s and message "
+            "sizes over a window of source time");
+  bw->add_option("topic", bw_args->topic, "topic name")->required();
+  bw->add_option("--window", bw_args->window_s, "window of source time, seconds")
+      ->check(CLI::Range(0.1, 3600.0))
+      ->capture_default_str();
+  bw->add_option("--timeout", bw_args->timeout_s,
+                 "stop after this many seconds (0 = at SIGINT/SIGTERM); exit 3 if no figures")
+      ->check(CLI::Range(0.0, 86400.0))
+      ->capture_default_str();
+  bw->add_flag("--json", bw_args->json, "one JSON line per report");
+  bw->callback(
+      [&run, &flags, bw_args] { run = [&flags, bw_args] { return RunBw(flags, *bw_args); }; });
 }
 
 }  // namespace hector::cli

@@ -131,6 +131,7 @@ std::vector<NodeEntry> ListNodes(Participant& participant, const NodeListOptions
     if (!in_scope(p)) continue;
     NodeEntry e;
     e.instance_id = p.Property("hector.instance");
+    e.guid_prefix = p.guid_prefix;
     e.role = p.Property("hector.role");
     e.host = p.Property("hector.host");
     e.pid = std::strtol(p.Property("hector.pid").c_str(), nullptr, 10);
@@ -147,6 +148,7 @@ std::vector<NodeEntry> ListNodes(Participant& participant, const NodeListOptions
       e.load = s.load();
       e.per_point_cost_s = s.per_point_cost_s();
       e.requests_served = s.requests_served();
+      e.heartbeat_seq = s.heartbeat_seq();
       // Judged by this process's clock only (never the remote host's wall clock): stale when its
       // writer is gone, when its last heartbeat seen here is older than stale_after, or when no
       // new heartbeat arrived within kHeartbeatProof (a node that stopped beating but whose
@@ -176,6 +178,7 @@ std::vector<NodeEntry> ListNodes(Participant& participant, const NodeListOptions
     e.has_status = true;
     e.state = StateName(s.status.state());
     e.heartbeat_age_s = age_s(s);
+    e.heartbeat_seq = s.status.heartbeat_seq();
     e.stale = true;
     nodes.push_back(std::move(e));
   }
@@ -192,7 +195,8 @@ nlohmann::json ToJson(const NodeEntry& e) {
           {"version", e.version},           {"namespace", e.namespace_name},
           {"compatible", e.compatible},     {"stale", e.stale},
           {"heartbeat_age_s", e.heartbeat_age_s}, {"load", e.load},
-          {"per_point_cost_s", e.per_point_cost_s}, {"requests_served", e.requests_served}};
+          {"per_point_cost_s", e.per_point_cost_s}, {"requests_served", e.requests_served},
+          {"heartbeat_seq", e.heartbeat_seq}};
 }
 
 }  // namespace hector::dds

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <set>
 
@@ -160,7 +162,7 @@ fdds::DataReaderQos MonitorReaderQos(const Participant& participant, const std::
   }
   qos.reliability().kind =
       all_reliable ? fdds::RELIABLE_RELIABILITY_QOS : fdds::BEST_EFFORT_RELIABILITY_QOS;
-  qos.durability().kind = purpose == ReaderPurpose::kEcho && all_transient_local
+  qos.durability().kind = purpose != ReaderPurpose::kCount && all_transient_local
                               ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS
                               : fdds::VOLATILE_DURABILITY_QOS;
   // A reader requests a lease; a writer offering a longer one does not match (RxO).
@@ -173,7 +175,7 @@ fdds::DataReaderQos MonitorReaderQos(const Participant& participant, const std::
       qos.liveliness().lease_duration = eprosima::fastrtps::Duration_t(*longest_lease_s);
     }
   }
-  if (purpose == ReaderPurpose::kCount) {
+  if (purpose != ReaderPurpose::kEcho) {
     // Deep enough that a burst between two polls is counted, not overwritten (KEEP_LAST is
     // latest-value semantics, fastdds-notes); max_samples = max_instances * per instance.
     qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
@@ -213,6 +215,87 @@ std::optional<RateWindow::Stats> RateWindow::Compute() const {
   s.mean_s = sum / n;
   s.std_dev_s = std::sqrt(std::max(0.0, sum_sq / n - s.mean_s * s.mean_s));
   s.rate_hz = s.mean_s > 0.0 ? 1.0 / s.mean_s : 0.0;
+  return s;
+}
+
+const char* WriterProfileOf(const std::string& topic) {
+  if (topic == topics::kNodeStatus) return kStatusWriterProfile;
+  if (topic == topics::kMissionProgress) return kProgressWriterProfile;
+  if (topic == topics::kJobProgress) return kJobProgressWriterProfile;
+  if (topic == topics::kMissionSegment || topic == topics::kJobPoint) return kSegmentWriterProfile;
+  return kRpcWriterProfile;
+}
+
+MonitorReader::MonitorReader(Participant& participant, const std::string& topic,
+                             const TopicType& type, const std::vector<DiscoveredEndpoint>& writers,
+                             ReaderPurpose purpose)
+    : participant_(participant), type_(type), support_(type.make_type_support()) {
+  auto* t = participant_.GetTopic(topic, support_);
+  auto qos = MonitorReaderQos(participant_, topic, writers, purpose);
+  reader_ = participant_.subscriber()->create_datareader(t, qos, nullptr, fdds::StatusMask::none());
+  if (reader_ == nullptr) {
+    throw ConfigError({topic}, "datareader", type.type_name,
+                      "Fast DDS must create the monitor reader (see the fastdds log lines)");
+  }
+  sample_ = support_.create_data();
+}
+
+MonitorReader::~MonitorReader() {
+  support_.delete_data(sample_);
+  if (participant_.subscriber()->delete_datareader(reader_) != ReturnCode_t::RETCODE_OK) {
+    std::fprintf(stderr, "hector: deleting the monitor reader of %s failed\n",
+                 type_.type_name.c_str());
+  }
+}
+
+bool MonitorReader::TakeNext(fdds::SampleInfo& info, OrderedJson* json) {
+  for (;;) {
+    auto rc = reader_->take_next_sample(sample_, &info);
+    if (rc == ReturnCode_t::RETCODE_NO_DATA) return false;
+    if (rc != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error("take_next_sample on " +
+                               reader_->get_topicdescription()->get_name() +
+                               " failed (return code " + std::to_string(rc()) + ")");
+    }
+    if (!info.valid_data) continue;  // dispose / no-writers notification
+    if (json != nullptr) *json = type_.to_json(sample_);
+    return true;
+  }
+}
+
+std::vector<std::uint8_t> MonitorReader::SerializeLast() { return Serialize(support_, sample_); }
+
+BandwidthWindow::BandwidthWindow(double window_s)
+    : window_ns_(static_cast<std::int64_t>(std::llround(window_s * 1e9))) {}
+
+void BandwidthWindow::Add(std::int64_t source_timestamp_ns, std::size_t size_bytes) {
+  ++messages_;
+  auto entry = std::make_pair(source_timestamp_ns, size_bytes);
+  samples_.insert(std::upper_bound(samples_.begin(), samples_.end(), entry,
+                                   [](const auto& a, const auto& b) { return a.first < b.first; }),
+                  entry);
+  while (!samples_.empty() && samples_.back().first - samples_.front().first > window_ns_) {
+    samples_.pop_front();
+  }
+}
+
+std::optional<BandwidthWindow::Stats> BandwidthWindow::Compute() const {
+  if (samples_.size() < 2 || samples_.back().first == samples_.front().first) return std::nullopt;
+  Stats s;
+  s.messages = samples_.size();
+  s.span_s = static_cast<double>(samples_.back().first - samples_.front().first) * 1e-9;
+  s.min_bytes = samples_.front().second;
+  s.max_bytes = samples_.front().second;
+  double total = 0.0;
+  for (const auto& [t, size] : samples_) {
+    (void)t;
+    total += static_cast<double>(size);
+    s.min_bytes = std::min(s.min_bytes, size);
+    s.max_bytes = std::max(s.max_bytes, size);
+  }
+  s.mean_bytes = total / static_cast<double>(s.messages);
+  s.messages_per_s = static_cast<double>(s.messages - 1) / s.span_s;
+  s.bytes_per_s = s.mean_bytes * s.messages_per_s;
   return s;
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cstdint>
+#include <fastdds/rtps/common/SerializedPayload.h>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 
@@ -748,6 +750,51 @@ std::string CheckFieldPath(const TopicType& type, std::string_view path) {
     cur = &*it;
   }
   return {};
+}
+
+std::vector<std::uint8_t> Serialize(eprosima::fastdds::dds::TypeSupport& type, void* sample) {
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.get_serialized_size_provider(sample)());
+  if (!type.serialize(sample, &payload)) {
+    throw std::runtime_error("serializing a " + type.get_type_name() + " sample failed (" +
+                             std::to_string(payload.max_size) + " bytes reserved)");
+  }
+  return {payload.data, payload.data + payload.length};
+}
+
+void Deserialize(eprosima::fastdds::dds::TypeSupport& type, const std::vector<std::uint8_t>& bytes,
+                 void* sample) {
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(bytes.size()));
+  std::copy(bytes.begin(), bytes.end(), payload.data);
+  payload.length = static_cast<std::uint32_t>(bytes.size());
+  bool ok = false;
+  try {
+    ok = type.deserialize(&payload, sample);
+  } catch (const std::exception&) {
+    ok = false;  // e.g. a sequence length beyond the buffer (bad_alloc, fastcdr exceptions)
+  }
+  if (!ok) {
+    throw std::runtime_error(std::to_string(bytes.size()) + " bytes do not decode as " +
+                             type.get_type_name() + " (CDR)");
+  }
+}
+
+OrderedJson TruncateArrays(const OrderedJson& value, std::size_t max_elements,
+                           const std::function<std::string(std::size_t)>& marker) {
+  if (value.is_object()) {
+    OrderedJson out = OrderedJson::object();
+    for (auto it = value.begin(); it != value.end(); ++it) {
+      out[it.key()] = TruncateArrays(it.value(), max_elements, marker);
+    }
+    return out;
+  }
+  if (!value.is_array()) return value;
+  OrderedJson out = OrderedJson::array();
+  const std::size_t kept = std::min(value.size(), max_elements);
+  for (std::size_t i = 0; i < kept; ++i) {
+    out.push_back(TruncateArrays(value[i], max_elements, marker));
+  }
+  if (value.size() > kept) out.push_back(marker(value.size() - kept));
+  return out;
 }
 
 }  // namespace hector::dds

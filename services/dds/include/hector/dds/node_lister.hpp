@@ -11,6 +11,7 @@ namespace hector::dds {
 /// One hector process as `hector node list` reports it.
 struct NodeEntry {
   std::string instance_id;
+  std::string guid_prefix;    // of its participant; empty when it has left discovery
   std::string role;
   std::string host;
   long pid = 0;
@@ -25,6 +26,7 @@ struct NodeEntry {
   double load = 0.0;
   double per_point_cost_s = 0.0;
   std::uint64_t requests_served = 0;
+  std::uint64_t heartbeat_seq = 0;  // publications of its NodeStatus so far (1 s period)
 };
 
 /// A live node heartbeats every second (NodeStatusPublisher): a listing that waited this long and saw

@@ -3,6 +3,7 @@
 // hector type is ours). `hector topic echo` finds the type name of a topic from discovery and
 // looks it up here.
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <cstdint>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -38,5 +39,24 @@ const OrderedJson* FindField(const OrderedJson& value, std::string_view path);
 /// must exist. Returns an empty string when valid, else a message naming the missing component
 /// and the keys available there.
 std::string CheckFieldPath(const TopicType& type, std::string_view path);
+
+/// The CDR bytes of a sample (a pointer from `type.create_data()`), with the 4-byte encapsulation
+/// header: what goes on the wire and into a record file. Throws std::runtime_error naming the type
+/// when the type support refuses.
+std::vector<std::uint8_t> Serialize(eprosima::fastdds::dds::TypeSupport& type, void* sample);
+
+/// Fills `sample` from CDR bytes made by Serialize; throws std::runtime_error naming the type and
+/// the byte count when they do not decode as that type.
+void Deserialize(eprosima::fastdds::dds::TypeSupport& type, const std::vector<std::uint8_t>& bytes,
+                 void* sample);
+
+/// Default of `hector topic echo`: arrays longer than this print their first elements only.
+inline constexpr std::size_t kEchoMaxArrayElements = 8;
+
+/// A copy of `value` in which every array (at any depth) longer than `max_elements` keeps its
+/// first `max_elements` elements followed by one string element `marker(n)`, n = the elements
+/// left out. The result stays valid JSON.
+OrderedJson TruncateArrays(const OrderedJson& value, std::size_t max_elements,
+                           const std::function<std::string(std::size_t)>& marker);
 
 }  // namespace hector::dds
