@@ -363,16 +363,19 @@ int RunReplay(const dds::CommonFlags& flags, const ReplayArgs& a) {
   }
   if (a.wait_for_readers_s > 0) {
     auto until = Clock::now() + Ms(a.wait_for_readers_s);
-    auto all_matched = [&] {
-      return std::all_of(writers.begin(), writers.end(),
-                         [](const auto& w) { return w.second->Matched(); });
+    auto unmatched = [&] {
+      std::vector<std::string> names;
+      for (const auto& t : selected) {
+        if (!writers.at(t.id)->Matched()) names.push_back(t.name);
+      }
+      return names;
     };
-    while (!stop.requested() && !all_matched() && Clock::now() < until) {
+    while (!stop.requested() && !unmatched().empty() && Clock::now() < until) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
-    if (!all_matched()) {
-      std::fprintf(stderr, "hector replay: not every topic has a reader after %.1f s; replaying\n",
-                   a.wait_for_readers_s);
+    if (auto names = unmatched(); !names.empty()) {
+      std::fprintf(stderr, "hector replay: no reader of %s after %.1f s; replaying anyway\n",
+                   Join(names).c_str(), a.wait_for_readers_s);
     }
   }
   std::uint64_t written = 0;

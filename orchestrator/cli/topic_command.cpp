@@ -356,6 +356,12 @@ int WatchTopics(
   }
   drain();
   report(true);
+  // The readers go before the participant (a local of this function) does.
+  std::vector<bool> attached;
+  for (auto& t : topics) {
+    attached.push_back(t.reader != nullptr);
+    t.reader.reset();
+  }
   bool any_result = false;
   bool any_failed = false;
   for (std::size_t i = 0; i < topics.size(); ++i) {
@@ -366,7 +372,7 @@ int WatchTopics(
     } else if (!t.failed) {
       double ran_s = std::chrono::duration<double>(Clock::now() - start).count();
       std::fprintf(stderr, "hector %s: %s: %s within %.1f s in %s\n", verb, t.name.c_str(),
-                   t.reader ? (std::to_string(messages(i)) + " message(s), no figures").c_str()
+                   attached[i] ? (std::to_string(messages(i)) + " message(s), no figures").c_str()
                             : "no writer",
                    ran_s, Where(flags).c_str());
     }

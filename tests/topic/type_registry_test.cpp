@@ -553,5 +553,76 @@ TEST(TopicRateWindow, PeriodStatisticsFromSortedSourceTimestamps) {
   EXPECT_NEAR(s3->std_dev_s, std::sqrt(2.0) / 6.0, 1e-9);
 }
 
+TEST(TopicEchoTruncation, LongArraysKeepTheirFirstElementsAndAMarkerAtEveryDepth) {
+  auto marker = [](std::size_t n) { return "... " + std::to_string(n) + " more"; };
+  OrderedJson v = OrderedJson::parse(
+      R"({"short": [1, 2, 3], "exact": [1, 2, 3, 4], "long": [0, 1, 2, 3, 4, 5],
+          "nested": {"points": [{"w": [9, 9, 9, 9, 9]}, {"w": []}, {"w": [1]}, {}, {}]},
+          "text": "abcdefghijklmnop", "n": 1.5})");
+  auto t = TruncateArrays(v, 4, marker);
+  EXPECT_EQ(t["short"], v["short"]);
+  EXPECT_EQ(t["exact"], v["exact"]);  // exactly the limit: untouched
+  EXPECT_EQ(t["long"], OrderedJson::parse(R"([0, 1, 2, 3, "... 2 more"])"));
+  ASSERT_EQ(t["nested"]["points"].size(), 5u);  // 4 kept + the marker
+  EXPECT_EQ(t["nested"]["points"][4], "... 1 more");
+  EXPECT_EQ(t["nested"]["points"][0]["w"], OrderedJson::parse(R"([9, 9, 9, 9, "... 1 more"])"));
+  EXPECT_EQ(t["text"], v["text"]);  // strings are not arrays
+  EXPECT_EQ(t["n"], 1.5);
+  EXPECT_EQ(KeysOf(t), KeysOf(v));  // field order kept
+  // Still one valid JSON document.
+  EXPECT_EQ(OrderedJson::parse(t.dump()), t);
+}
+
+TEST(TopicEchoTruncation, ATrimRequestOfTwentyPointsShowsEightByDefault) {
+  const auto* type = FindTopicType("hector::v1::TrimRequest");
+  ASSERT_NE(type, nullptr);
+  v1::TrimRequest r;
+  r.points().resize(20);
+  for (std::size_t k = 0; k < 20; ++k) r.points()[k].altitude_m(static_cast<double>(k));
+  auto full = type->to_json(&r);
+  auto cut = TruncateArrays(full, kEchoMaxArrayElements,
+                            [](std::size_t n) { return "... " + std::to_string(n) + " more"; });
+  ASSERT_EQ(cut["points"].size(), 9u);
+  EXPECT_EQ(cut["points"][7]["altitude_m"], 7.0);
+  EXPECT_EQ(cut["points"][8], "... 12 more");
+  EXPECT_EQ(full["points"].size(), 20u);  // the input is not modified
+}
+
+TEST(TopicBwWindow, BytesAndMessagesPerSecondOverSourceTime) {
+  BandwidthWindow w(10.0);
+  EXPECT_FALSE(w.Compute().has_value());
+  // 11 messages 100 ms apart, out of order, sizes 100 and 300 alternating.
+  for (int i : {0, 2, 1, 3, 4, 5, 6, 7, 8, 10, 9}) {
+    w.Add(1'000'000'000LL + i * 100'000'000LL, i % 2 == 0 ? 100 : 300);
+  }
+  auto s = w.Compute();
+  ASSERT_TRUE(s.has_value());
+  EXPECT_EQ(s->messages, 11u);
+  EXPECT_NEAR(s->span_s, 1.0, 1e-12);
+  EXPECT_NEAR(s->messages_per_s, 10.0, 1e-9);
+  EXPECT_NEAR(s->mean_bytes, (6 * 100.0 + 5 * 300.0) / 11.0, 1e-9);
+  EXPECT_NEAR(s->bytes_per_s, s->mean_bytes * 10.0, 1e-9);
+  EXPECT_EQ(s->min_bytes, 100u);
+  EXPECT_EQ(s->max_bytes, 300u);
+  EXPECT_EQ(w.messages(), 11u);
+}
+
+TEST(TopicBwWindow, OldMessagesLeaveTheWindow) {
+  BandwidthWindow w(0.5);
+  for (int i = 0; i <= 20; ++i) w.Add(i * 100'000'000LL, static_cast<std::size_t>(10 + i));
+  auto s = w.Compute();
+  ASSERT_TRUE(s.has_value());
+  EXPECT_EQ(s->messages, 6u);  // 1.5 s … 2.0 s
+  EXPECT_EQ(s->min_bytes, 25u);
+  EXPECT_EQ(s->max_bytes, 30u);
+  EXPECT_NEAR(s->messages_per_s, 10.0, 1e-9);
+  EXPECT_EQ(w.messages(), 21u);
+  // Two messages of one timestamp give no rate.
+  BandwidthWindow same(1.0);
+  same.Add(5, 1);
+  same.Add(5, 1);
+  EXPECT_FALSE(same.Compute().has_value());
+}
+
 }  // namespace
 }  // namespace hector::dds

@@ -138,7 +138,9 @@ void RecordWriter::Close() {
   if (db_ == nullptr) return;
   Flush();
   insert_.reset();
-  // The last connection's close checkpoints the WAL into the file and removes -wal/-shm.
+  // Back to a rollback journal: the closed file is one self-contained database, and read-only
+  // readers (record info, replay) need no -wal/-shm files beside it.
+  Exec(db_, "PRAGMA journal_mode=DELETE");
   if (sqlite3_close(db_) != SQLITE_OK) {
     const std::string why = sqlite3_errmsg(db_);
     db_ = nullptr;
@@ -170,12 +172,14 @@ RecordReader::RecordReader(const std::string& path) : path_(path) {
       }
     }
   } catch (const StoreError& e) {
+    // A file that is not SQLite fails at the first statement ("file is not a database").
+    const std::string what = e.what();
+    const std::string sqlite_says = sqlite3_errmsg(db_);
     sqlite3_close(db_);
     db_ = nullptr;
-    const std::string what = e.what();
-    // A file that is not SQLite fails at the first statement ("file is not a database").
     if (what.rfind("record file ", 0) == 0) throw;
-    throw StoreError("record file " + path + ": not a hector record file: " + what);
+    throw StoreError("record file " + path + ": not a hector record file (SQLite: " +
+                     sqlite_says + ")");
   }
 }
 
