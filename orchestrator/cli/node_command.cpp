@@ -38,8 +38,8 @@ int RunList(const dds::CommonFlags& flags, const Args& a) {
     for (const auto& n : nodes) out["nodes"].push_back(dds::ToJson(n));
     std::cout << out.dump(2) << std::endl;
   } else {
-    std::printf("%-40s %-13s %-16s %8s %-9s %-12s %s\n", "INSTANCE", "ROLE", "HOST", "PID",
-                "STATE", "INTERFACE", "NOTE");
+    std::printf("%-40s %-13s %-16s %8s %-9s %-12s %s\n", "INSTANCE", "ROLE", "HOST", "PID", "STATE",
+                "INTERFACE", "NOTE");
     for (const auto& n : nodes) {
       std::string note;
       if (!n.compatible) note += "incompatible ";
@@ -97,18 +97,20 @@ int RunInfo(const dds::CommonFlags& flags, const Args& a) {
     return kExitOk;
   }
   const auto& n = *node;
-  std::printf("Instance: %s\nRole: %s\nHost: %s\nPID: %ld\nState: %s%s%s\nVersion: %s\n"
-              "Interface hash: %s%s\nNamespace: %s\n",
-              n.instance_id.c_str(), n.role.c_str(), n.host.c_str(), n.pid, n.state.c_str(),
-              n.stale ? " (stale)" : "", n.guid_prefix.empty() ? " (left discovery)" : "",
-              n.version.c_str(), n.interface_hash.c_str(), n.compatible ? "" : " (incompatible)",
-              n.namespace_name.c_str());
+  std::printf(
+      "Instance: %s\nRole: %s\nHost: %s\nPID: %ld\nState: %s%s%s\nVersion: %s\n"
+      "Interface hash: %s%s\nNamespace: %s\n",
+      n.instance_id.c_str(), n.role.c_str(), n.host.c_str(), n.pid, n.state.c_str(),
+      n.stale ? " (stale)" : "", n.guid_prefix.empty() ? " (left discovery)" : "",
+      n.version.c_str(), n.interface_hash.c_str(), n.compatible ? "" : " (incompatible)",
+      n.namespace_name.c_str());
   if (n.has_status) {
-    std::printf("Load: %.3f\nRequests served: %llu\nPer-point cost: %.6f s\n"
-                "Heartbeats: %llu (last received %.1f s ago)\n"
-                "Uptime: not carried by NodeStatus v1 (about one heartbeat per second)\n",
-                n.load, static_cast<unsigned long long>(n.requests_served), n.per_point_cost_s,
-                static_cast<unsigned long long>(n.heartbeat_seq), n.heartbeat_age_s);
+    std::printf(
+        "Load: %.3f\nRequests served: %llu\nPer-point cost: %.6f s\n"
+        "Heartbeats: %llu (last received %.1f s ago)\n"
+        "Uptime: not carried by NodeStatus v1 (about one heartbeat per second)\n",
+        n.load, static_cast<unsigned long long>(n.requests_served), n.per_point_cost_s,
+        static_cast<unsigned long long>(n.heartbeat_seq), n.heartbeat_age_s);
   } else {
     std::printf("Status: no NodeStatus received within %.1f s\n", a.timeout_s);
   }
@@ -129,8 +131,9 @@ void AddNodeCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<
   node->require_subcommand(1);
 
   auto list_args = std::make_shared<Args>();
-  auto* list = node->add_subcommand("list", "list hector processes (instance, role, host, pid, "
-                                            "state, interface hash); marks incompatible and stale");
+  auto* list = node->add_subcommand("list",
+                                    "list hector processes (instance, role, host, pid, "
+                                    "state, interface hash); marks incompatible and stale");
   list->add_flag("--json", list_args->json, "JSON on stdout");
   list->add_option("--timeout", list_args->timeout_s, "longest discovery wait, seconds")
       ->check(CLI::Range(0.1, 600.0))
@@ -142,8 +145,9 @@ void AddNodeCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<
 
   auto info_args = std::make_shared<Args>();
   auto* info = node->add_subcommand(
-      "info", "one hector process: host, pid, state, version, interface hash, load, requests "
-              "served, and its writers and readers with their QoS");
+      "info",
+      "one hector process: host, pid, state, version, interface hash, load, requests "
+      "served, and its writers and readers with their QoS");
   info->add_option("name", info_args->name, "instance name, as `hector node list` shows it")
       ->required();
   info->add_flag("--json", info_args->json, "JSON on stdout");

@@ -137,9 +137,8 @@ int RunRecord(const dds::CommonFlags& flags, const RecordArgs& a) {
       RecordedTopic t;
       t.reader = std::make_unique<dds::MonitorReader>(participant, name, *type, writers,
                                                       dds::ReaderPurpose::kRecord);
-      t.topic_id = file->AddTopic(store::RecordTopic{0, name, type->type_name, "cdr",
-                                                     OfferedQos(writers),
-                                                     std::string(InterfaceHash())});
+      t.topic_id = file->AddTopic(store::RecordTopic{
+          0, name, type->type_name, "cdr", OfferedQos(writers), std::string(InterfaceHash())});
       std::fprintf(stderr, "hector record: recording %s [%s]\n", name.c_str(),
                    type->type_name.c_str());
       recorded.emplace(name, std::move(t));
@@ -168,8 +167,8 @@ int RunRecord(const dds::CommonFlags& flags, const RecordArgs& a) {
   }
   for (const auto& name : a.topics) {
     if (recorded.count(name) == 0 && refused.count(name) == 0) {
-      std::fprintf(stderr, "hector record: no writer of '%s' in %s while recording\n",
-                   name.c_str(), Where(flags).c_str());
+      std::fprintf(stderr, "hector record: no writer of '%s' in %s while recording\n", name.c_str(),
+                   Where(flags).c_str());
     }
   }
   std::fprintf(stderr, "hector record: %llu message(s) on %zu topic(s) in %s\n",
@@ -200,8 +199,7 @@ int RunRecordInfo(const InfoArgs& a) {
       if (t.first_ns) first_ns = std::min(first_ns.value_or(*t.first_ns), *t.first_ns);
       if (t.last_ns) last_ns = std::max(last_ns.value_or(*t.last_ns), *t.last_ns);
     }
-    const double duration_s =
-        first_ns ? static_cast<double>(*last_ns - *first_ns) * 1e-9 : 0.0;
+    const double duration_s = first_ns ? static_cast<double>(*last_ns - *first_ns) * 1e-9 : 0.0;
     if (a.json) {
       OrderedJson out;
       out["file"] = a.file;
@@ -236,8 +234,8 @@ int RunRecordInfo(const InfoArgs& a) {
     std::printf("End:              %s\n", last_ns ? IsoOfNs(*last_ns).c_str() : "-");
     std::printf("Topics:           %zu\n", stats.size());
     for (const auto& t : stats) {
-      std::printf("  %-34s %-30s %8llu msgs %10llu B\n", t.topic.name.c_str(),
-                  t.topic.type.c_str(), static_cast<unsigned long long>(t.messages),
+      std::printf("  %-34s %-30s %8llu msgs %10llu B\n", t.topic.name.c_str(), t.topic.type.c_str(),
+                  static_cast<unsigned long long>(t.messages),
                   static_cast<unsigned long long>(t.bytes));
     }
     std::fflush(stdout);
@@ -385,8 +383,8 @@ int RunReplay(const dds::CommonFlags& flags, const ReplayArgs& a) {
       const auto w0 = Clock::now();
       reader->ForEach(ids, [&](const store::RecordMessage& m) {
         if (!t0_ns) t0_ns = m.timestamp_ns;
-        const auto offset = std::chrono::nanoseconds(static_cast<std::int64_t>(
-            static_cast<double>(m.timestamp_ns - *t0_ns) / a.rate));
+        const auto offset = std::chrono::nanoseconds(
+            static_cast<std::int64_t>(static_cast<double>(m.timestamp_ns - *t0_ns) / a.rate));
         const auto due = w0 + std::chrono::duration_cast<Clock::duration>(offset);
         while (!stop.requested() && Clock::now() < due) {
           std::this_thread::sleep_for(
@@ -419,8 +417,9 @@ void AddRecordCommands(CLI::App& app, const dds::CommonFlags& flags, std::functi
                    "every topic with a writer in the namespace, discovered while recording");
   // Checked in RunRecord: a required option would also be required by `record info`.
   record->add_option("-o,--output", record_args->output, "the record file to create (required)");
-  record->add_option("--duration", record_args->duration_s,
-                     "stop after this many seconds (0 = at SIGINT/SIGTERM)")
+  record
+      ->add_option("--duration", record_args->duration_s,
+                   "stop after this many seconds (0 = at SIGINT/SIGTERM)")
       ->check(CLI::Range(0.0, 31536000.0))
       ->capture_default_str();
   record->callback([&run, &flags, record_args, record] {
@@ -447,8 +446,9 @@ void AddRecordCommands(CLI::App& app, const dds::CommonFlags& flags, std::functi
   replay->add_option("--topic", replay_args->topics, "replay only these topics (repeatable)");
   replay->add_flag("--force", replay_args->force,
                    "replay a file recorded with another interface hash");
-  replay->add_option("--wait-for-readers", replay_args->wait_for_readers_s,
-                     "wait up to this many seconds until every topic has a matched reader")
+  replay
+      ->add_option("--wait-for-readers", replay_args->wait_for_readers_s,
+                   "wait up to this many seconds until every topic has a matched reader")
       ->check(CLI::Range(0.0, 600.0))
       ->capture_default_str();
   replay->callback([&run, &flags, replay_args] {

@@ -68,6 +68,14 @@ inline int TestDomain() {
 std::string UniqueNamespace(const std::string& tag);
 /// A fresh temporary directory.
 std::string MakeTempDir();
+/// `hector ARGS… --domain-id D --namespace NS` on this test's domain. Inline: TestDomain() is the
+/// test target's.
+inline std::vector<std::string> HectorCli(const std::string& ns, std::vector<std::string> args) {
+  std::vector<std::string> v = {BinPath("hector")};
+  v.insert(v.end(), args.begin(), args.end());
+  v.insert(v.end(), {"--domain-id", std::to_string(TestDomain()), "--namespace", ns});
+  return v;
+}
 /// Starts a hector service executable (build/bin/<executable>) in namespace `ns` on this test's
 /// domain, its stderr in <fresh temp dir>/<executable>.log. Inline: TestDomain() is the test
 /// target's.

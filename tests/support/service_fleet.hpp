@@ -37,10 +37,7 @@ struct ServiceFleet {
 
   /// `hector ARGS… --domain-id D --namespace NS`.
   std::vector<std::string> Cli(std::vector<std::string> args) const {
-    std::vector<std::string> v = {BinPath("hector")};
-    v.insert(v.end(), args.begin(), args.end());
-    v.insert(v.end(), {"--domain-id", std::to_string(TestDomain()), "--namespace", ns});
-    return v;
+    return HectorCli(ns, std::move(args));
   }
 
   std::set<long> Pids() const {

@@ -24,20 +24,15 @@ TEST(Bw, MeasuresRateTimesTheSerializedSizeOfAKnownWriter) {
   const auto dir = MakeTempDir();
   SpawnOptions wo;
   wo.stderr_path = dir + "/stream.log";
-  auto writer = ChildProcess::Spawn({BinPath("hector-test-stream"), "--domain-id",
-                                     std::to_string(TestDomain()), "--namespace", ns, "--count",
-                                     "0", "--rate-hz", "20", "--points", std::to_string(kPoints)},
-                                    wo);
-  auto r = RunCommand({BinPath("hector"), "topic", "bw", kStreamTopic, "--json", "--window", "3",
-                       "--timeout", "7", "--domain-id", std::to_string(TestDomain()),
-                       "--namespace", ns},
-                      40s);
+  auto writer = ChildProcess::Spawn(
+      {BinPath("hector-test-stream"), "--domain-id", std::to_string(TestDomain()), "--namespace",
+       ns, "--count", "0", "--rate-hz", "20", "--points", std::to_string(kPoints)},
+      wo);
+  auto r = RunCommand(
+      HectorCli(ns, {"topic", "bw", kStreamTopic, "--json", "--window", "3", "--timeout", "7"}),
+      40s);
   ASSERT_EQ(r.exit_code, 0) << r.err << ReadText(dir + "/stream.log");
-  std::vector<std::string> lines;
-  std::istringstream in(r.out);
-  for (std::string l; std::getline(in, l);) {
-    if (!l.empty()) lines.push_back(l);
-  }
+  auto lines = NonEmptyLines(r.out);
   ASSERT_FALSE(lines.empty()) << r.err;
   auto last = nlohmann::json::parse(lines.back(), nullptr, false);
   ASSERT_FALSE(last.is_discarded()) << lines.back();
@@ -56,15 +51,14 @@ TEST(Bw, MeasuresRateTimesTheSerializedSizeOfAKnownWriter) {
   EXPECT_NEAR(rate, kRateHz, 0.3 * kRateHz) << last.dump();
   EXPECT_NEAR(bytes_per_s, kRateHz * size, 0.3 * kRateHz * size) << last.dump();
   EXPECT_GE(last["window_messages"].get<int>(), 10) << last.dump();
-  std::printf("[ measured ] topic bw: %.1f B/s, %.3f msg/s, %.0f B per message (expected %.1f B/s)\n",
-              bytes_per_s, rate, size, kRateHz * size);
+  std::printf(
+      "[ measured ] topic bw: %.1f B/s, %.3f msg/s, %.0f B per message (expected %.1f B/s)\n",
+      bytes_per_s, rate, size, kRateHz * size);
 }
 
 TEST(Bw, ATopicWithoutWriterExitsThree) {
-  auto r = RunCommand({BinPath("hector"), "topic", "bw", kStreamTopic, "--timeout", "2",
-                       "--domain-id", std::to_string(TestDomain()), "--namespace",
-                       UniqueNamespace("bw-none")},
-                      30s);
+  auto r = RunCommand(
+      HectorCli(UniqueNamespace("bw-none"), {"topic", "bw", kStreamTopic, "--timeout", "2"}), 30s);
   EXPECT_EQ(r.exit_code, 3) << r.out << r.err;
   EXPECT_NE(r.err.find("no writer"), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;

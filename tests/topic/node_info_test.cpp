@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "files.hpp"
 #include "process.hpp"
 
 namespace hector::test {
@@ -13,17 +14,10 @@ namespace {
 
 using namespace std::chrono_literals;
 
-std::vector<std::string> Cli(const std::string& ns, std::vector<std::string> args) {
-  std::vector<std::string> v = {BinPath("hector")};
-  v.insert(v.end(), args.begin(), args.end());
-  v.insert(v.end(), {"--domain-id", std::to_string(TestDomain()), "--namespace", ns});
-  return v;
-}
-
 /// The instance id `node list` shows for `pid`, polling (at most 10 listings).
 std::string InstanceOf(const std::string& ns, long pid) {
   for (int i = 0; i < 10; ++i) {
-    auto r = RunCommand(Cli(ns, {"node", "list", "--json", "--timeout", "2"}), 30s);
+    auto r = RunCommand(HectorCli(ns, {"node", "list", "--json", "--timeout", "2"}), 30s);
     auto j = nlohmann::json::parse(r.out, nullptr, false);
     if (j.is_discarded()) continue;
     for (const auto& n : j["nodes"]) {
@@ -39,7 +33,7 @@ TEST(Node, InfoShowsThePidStatusAndTopicsWithQosOfARunningService) {
   const auto name = InstanceOf(ns, trim.pid());
   ASSERT_FALSE(name.empty()) << "hector-trim (pid " << trim.pid() << ") never listed ready";
 
-  auto r = RunCommand(Cli(ns, {"node", "info", name, "--json", "--timeout", "3"}), 30s);
+  auto r = RunCommand(HectorCli(ns, {"node", "info", name, "--json", "--timeout", "3"}), 30s);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto j = nlohmann::json::parse(r.out, nullptr, false);
   ASSERT_FALSE(j.is_discarded()) << r.out;
@@ -70,7 +64,7 @@ TEST(Node, InfoShowsThePidStatusAndTopicsWithQosOfARunningService) {
   ASSERT_FALSE(find("writer", "hector/v1/trim/reply").is_null()) << j.dump(2);
 
   // Text form.
-  auto text = RunCommand(Cli(ns, {"node", "info", name, "--timeout", "3"}), 30s);
+  auto text = RunCommand(HectorCli(ns, {"node", "info", name, "--timeout", "3"}), 30s);
   ASSERT_EQ(text.exit_code, 0) << text.err;
   EXPECT_NE(text.out.find("PID: " + std::to_string(trim.pid()) + "\n"), std::string::npos)
       << text.out;
@@ -80,7 +74,7 @@ TEST(Node, InfoShowsThePidStatusAndTopicsWithQosOfARunningService) {
   EXPECT_NE(text.out.find("Requests served: 0"), std::string::npos) << text.out;
 
   // An unknown name: exit 1, listing the known ones.
-  auto unknown = RunCommand(Cli(ns, {"node", "info", "no-such-node", "--timeout", "2"}), 30s);
+  auto unknown = RunCommand(HectorCli(ns, {"node", "info", "no-such-node", "--timeout", "2"}), 30s);
   EXPECT_EQ(unknown.exit_code, 1) << unknown.err;
   EXPECT_NE(unknown.err.find("no-such-node"), std::string::npos) << unknown.err;
   EXPECT_NE(unknown.err.find("known: " + name), std::string::npos) << unknown.err;

@@ -24,22 +24,6 @@ using namespace std::chrono_literals;
 constexpr std::uint64_t kCount = 30;
 constexpr std::size_t kPoints = 12;  // > 8: echo truncates by default
 
-std::vector<std::string> Cli(const std::string& ns, std::vector<std::string> args) {
-  std::vector<std::string> v = {BinPath("hector")};
-  v.insert(v.end(), args.begin(), args.end());
-  v.insert(v.end(), {"--domain-id", std::to_string(TestDomain()), "--namespace", ns});
-  return v;
-}
-
-std::vector<std::string> Lines(const std::string& s) {
-  std::vector<std::string> out;
-  std::istringstream in(s);
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty()) out.push_back(line);
-  }
-  return out;
-}
-
 const dds::TopicType& StreamType() {
   const auto* t = dds::FindTopicType("hector::v1::TrimRequest");
   if (t == nullptr) throw std::runtime_error("TrimRequest is not registered");
@@ -52,7 +36,7 @@ std::string RecordStream(const std::string& ns, const std::string& dir) {
   const std::string file = dir + "/stream.db";
   SpawnOptions ro;
   ro.stderr_path = dir + "/record.log";
-  auto recorder = ChildProcess::Spawn(Cli(ns, {"record", "--all", "-o", file}), ro);
+  auto recorder = ChildProcess::Spawn(HectorCli(ns, {"record", "--all", "-o", file}), ro);
   SpawnOptions wo;
   wo.stderr_path = dir + "/stream.log";
   auto writer = ChildProcess::Spawn(
@@ -123,14 +107,15 @@ std::vector<std::string> EchoOfReplay(const std::string& file, const std::string
   eo.stderr_path = dir + "/echo-" + ns + ".log";
   std::vector<std::string> echo_args = {"topic", "echo", kStreamTopic, "--json", "--timeout", "60"};
   if (full) echo_args.push_back("--full");
-  auto echo = ChildProcess::Spawn(Cli(ns, echo_args), eo);
-  auto replay = RunCommand(Cli(ns, {"replay", file, "--rate", "4", "--wait-for-readers", "30"}), 90s);
+  auto echo = ChildProcess::Spawn(HectorCli(ns, echo_args), eo);
+  auto replay =
+      RunCommand(HectorCli(ns, {"replay", file, "--rate", "4", "--wait-for-readers", "30"}), 90s);
   EXPECT_EQ(replay.exit_code, 0) << replay.err;
   EXPECT_NE(replay.err.find(std::to_string(kCount) + " message(s)"), std::string::npos)
       << replay.err;
   echo.Signal(SIGINT);
   EXPECT_EQ(echo.WaitFor(30s), 0) << ReadText(eo.stderr_path);
-  return Lines(ReadText(eo.stdout_path));
+  return NonEmptyLines(ReadText(eo.stdout_path));
 }
 
 TEST(Replay, IntoAFreshNamespaceShowsTheSameMessagesToEcho) {
@@ -179,13 +164,13 @@ TEST(Replay, RefusesAnotherInterfaceHashNamingBothUnlessForced) {
   const auto ns = UniqueNamespace("hash");
   const std::string other(64, '0');
   const auto file = FileWithHash(MakeTempDir(), other);
-  auto r = RunCommand(Cli(ns, {"replay", file}), 30s);
+  auto r = RunCommand(HectorCli(ns, {"replay", file}), 30s);
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find(other), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(std::string(InterfaceHash())), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("--force"), std::string::npos) << r.err;
 
-  auto forced = RunCommand(Cli(ns, {"replay", file, "--force"}), 30s);
+  auto forced = RunCommand(HectorCli(ns, {"replay", file, "--force"}), 30s);
   EXPECT_EQ(forced.exit_code, 0) << forced.err;
   EXPECT_NE(forced.err.find("1 message(s)"), std::string::npos) << forced.err;
 }
@@ -194,17 +179,17 @@ TEST(Replay, RefusesACorruptFileAndRecordInfoToo) {
   const auto dir = MakeTempDir();
   const std::string bad = dir + "/corrupt.db";
   std::ofstream(bad) << std::string(4096, 'x');
-  for (auto args : {std::vector<std::string>{"replay", bad},
-                    std::vector<std::string>{"record", "info", bad}}) {
-    auto r = RunCommand(Cli(UniqueNamespace("bad"), args), 30s);
+  for (auto args :
+       {std::vector<std::string>{"replay", bad}, std::vector<std::string>{"record", "info", bad}}) {
+    auto r = RunCommand(HectorCli(UniqueNamespace("bad"), args), 30s);
     EXPECT_EQ(r.exit_code, 1) << r.err;
     EXPECT_NE(r.err.find(bad), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("not a hector record file"), std::string::npos) << r.err;
   }
   // A topic the file does not have: named, with the file's topics.
   const auto file = FileWithHash(dir, std::string(InterfaceHash()));
-  auto r = RunCommand(Cli(UniqueNamespace("bad"), {"replay", file, "--topic", "hector/v1/none"}),
-                      30s);
+  auto r = RunCommand(
+      HectorCli(UniqueNamespace("bad"), {"replay", file, "--topic", "hector/v1/none"}), 30s);
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("no topic 'hector/v1/none' (topics: " + std::string(kStreamTopic)),
             std::string::npos)
@@ -214,10 +199,12 @@ TEST(Replay, RefusesACorruptFileAndRecordInfoToo) {
 TEST(Record, RefusesAnExistingOutputAndAmbiguousTopics) {
   const auto dir = MakeTempDir();
   const auto file = FileWithHash(dir, std::string(InterfaceHash()));
-  auto exists = RunCommand(Cli(UniqueNamespace("exists"), {"record", "--all", "-o", file}), 30s);
+  auto exists =
+      RunCommand(HectorCli(UniqueNamespace("exists"), {"record", "--all", "-o", file}), 30s);
   EXPECT_EQ(exists.exit_code, 1) << exists.err;
   EXPECT_NE(exists.err.find(file + ": already exists"), std::string::npos) << exists.err;
-  auto neither = RunCommand(Cli(UniqueNamespace("neither"), {"record", "-o", dir + "/n.db"}), 30s);
+  auto neither =
+      RunCommand(HectorCli(UniqueNamespace("neither"), {"record", "-o", dir + "/n.db"}), 30s);
   EXPECT_EQ(neither.exit_code, 2) << neither.err;
   EXPECT_NE(neither.err.find("--all"), std::string::npos) << neither.err;
 }

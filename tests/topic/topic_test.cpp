@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "files.hpp"
 #include "process.hpp"
 #include "service_fleet.hpp"
 
@@ -20,22 +21,13 @@ using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 using Fleet = ServiceFleet;
 
-std::vector<std::string> Lines(const std::string& s) {
-  std::vector<std::string> out;
-  std::istringstream in(s);
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty()) out.push_back(line);
-  }
-  return out;
-}
-
 TEST(Topic, EchoOnceJsonIsTheNodeStatusOfASpawnedService) {
   Fleet fleet("echo");
   auto r = RunCommand(
       fleet.Cli({"topic", "echo", "hector/v1/node/status", "--once", "--json", "--timeout", "15"}),
       30s);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  auto lines = Lines(r.out);
+  auto lines = NonEmptyLines(r.out);
   ASSERT_EQ(lines.size(), 1u) << "one JSON document for --once:\n" << r.out;
   auto j = nlohmann::json::parse(lines[0], nullptr, false);
   ASSERT_FALSE(j.is_discarded()) << "stdout is not JSON:\n" << r.out;
@@ -61,7 +53,7 @@ TEST(Topic, EchoFieldPrintsJustThatField) {
                                  "instance_id", "--timeout", "15"}),
                       30s);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  auto lines = Lines(r.out);
+  auto lines = NonEmptyLines(r.out);
   ASSERT_EQ(lines.size(), 2u) << r.out;
   EXPECT_EQ(lines[1], "---");
   // instance_id = <role>-<host>-<pid>-<start base 36> of one of the spawned services.
@@ -86,7 +78,7 @@ TEST(Topic, HzOfFourHeartbeatsIsAboutFourHertz) {
   auto r = RunCommand(
       fleet.Cli({"topic", "hz", "hector/v1/node/status", "--timeout", "8", "--json"}), 30s);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  auto lines = Lines(r.out);
+  auto lines = NonEmptyLines(r.out);
   ASSERT_FALSE(lines.empty()) << r.err;
   auto last = nlohmann::json::parse(lines.back(), nullptr, false);
   ASSERT_FALSE(last.is_discarded()) << lines.back();
@@ -153,7 +145,7 @@ TEST(Topic, ListShowsTheTopicsOfTheServicesWithTheirTypes) {
   // Text form: one topic per line, -t adds the type in brackets.
   auto text = RunCommand(fleet.Cli({"topic", "list", "-t", "--timeout", "5"}), 30s);
   ASSERT_EQ(text.exit_code, 0) << text.err;
-  auto lines = Lines(text.out);
+  auto lines = NonEmptyLines(text.out);
   EXPECT_NE(std::find(lines.begin(), lines.end(), "hector/v1/node/status [hector::v1::NodeStatus]"),
             lines.end())
       << text.out;
@@ -166,7 +158,7 @@ TEST(Topic, InfoVerboseShowsTheTrimServiceAsTheReliableReader) {
   auto r = RunCommand(
       fleet.Cli({"topic", "info", "hector/v1/trim/request", "-v", "--timeout", "5"}), 30s);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  auto lines = Lines(r.out);
+  auto lines = NonEmptyLines(r.out);
   auto has = [&](const std::string& l) {
     return std::find(lines.begin(), lines.end(), l) != lines.end();
   };

@@ -41,8 +41,8 @@ CREATE TABLE metadata (
 // Columns a reader needs, per table.
 const std::map<std::string, std::set<std::string>>& RequiredColumns() {
   static const std::map<std::string, std::set<std::string>> k = {
-      {"topics", {"id", "name", "type", "serialization_format", "offered_qos_profiles",
-                  "interface_hash"}},
+      {"topics",
+       {"id", "name", "type", "serialization_format", "offered_qos_profiles", "interface_hash"}},
       {"messages", {"id", "topic_id", "timestamp", "data"}},
       {"metadata", {"key", "value"}},
   };
@@ -178,8 +178,8 @@ RecordReader::RecordReader(const std::string& path) : path_(path) {
     sqlite3_close(db_);
     db_ = nullptr;
     if (what.rfind("record file ", 0) == 0) throw;
-    throw StoreError("record file " + path + ": not a hector record file (SQLite: " +
-                     sqlite_says + ")");
+    throw StoreError("record file " + path + ": not a hector record file (SQLite: " + sqlite_says +
+                     ")");
   }
 }
 
