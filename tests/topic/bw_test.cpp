@@ -2,6 +2,7 @@
 // loopback DDS. Isolation: domain 63 + a namespace of its own.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -51,6 +52,14 @@ TEST(Bw, MeasuresRateTimesTheSerializedSizeOfAKnownWriter) {
   EXPECT_NEAR(rate, kRateHz, 0.3 * kRateHz) << last.dump();
   EXPECT_NEAR(bytes_per_s, kRateHz * size, 0.3 * kRateHz * size) << last.dump();
   EXPECT_GE(last["window_messages"].get<int>(), 10) << last.dump();
+
+  // While the writer runs: the text form of echo truncates the 40 points to 8 and a marker line.
+  auto echo = RunCommand(HectorCli(ns, {"topic", "echo", kStreamTopic, "--once"}), 30s);
+  ASSERT_EQ(echo.exit_code, 0) << echo.err;
+  auto echo_lines = NonEmptyLines(echo.out);
+  ASSERT_GE(echo_lines.size(), 2u) << echo.out;
+  EXPECT_EQ(echo_lines[echo_lines.size() - 2], "  - \u2026 (32 more)") << echo.out;
+  EXPECT_EQ(std::count(echo_lines.begin(), echo_lines.end(), "    warm_start: []"), 8) << echo.out;
   std::printf(
       "[ measured ] topic bw: %.1f B/s, %.3f msg/s, %.0f B per message (expected %.1f B/s)\n",
       bytes_per_s, rate, size, kRateHz * size);

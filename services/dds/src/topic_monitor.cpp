@@ -242,9 +242,10 @@ MonitorReader::MonitorReader(Participant& participant, const std::string& topic,
 
 MonitorReader::~MonitorReader() {
   support_.delete_data(sample_);
-  if (participant_.subscriber()->delete_datareader(reader_) != ReturnCode_t::RETCODE_OK) {
-    std::fprintf(stderr, "hector: deleting the monitor reader of %s failed\n",
-                 type_.type_name.c_str());
+  if (auto rc = participant_.subscriber()->delete_datareader(reader_);
+      rc != ReturnCode_t::RETCODE_OK) {
+    std::fprintf(stderr, "hector: deleting the monitor reader of %s failed (return code %d)\n",
+                 type_.type_name.c_str(), static_cast<int>(rc()));
   }
 }
 
