@@ -39,6 +39,8 @@ void AddSweepCommand(CLI::App& app, const dds::CommonFlags& flags, std::function
 void AddTopicCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
 /// `hector launch FILE [--check]`: processes of a launch document on their hosts (issue 16).
 void AddLaunchCommand(CLI::App& app, std::function<int()>& run);
+/// `hector record [info]` and `hector replay` (issue 16 item 5).
+void AddRecordCommands(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
 /// submit, status (alias jobs), watch, cancel, results (issue 15).
 void AddJobCommands(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
 
