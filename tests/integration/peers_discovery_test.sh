@@ -42,12 +42,20 @@ count_nodes() {  # profile → number of ready services node list sees from a si
       --namespace "peers-$tag" --instance-name "$role-$name-$i" 2> "$work/$name-$i.log" &
     pids+=($!)
   done
-  sleep 3  # the services find each other (through the initial peers only); node list waits too
-  ip netns exec "$ns" "$bin/hector" node list --json --timeout 6 --profile "$profile" \
-    --domain-id "$domain" --namespace "peers-$tag" > "$work/$name.json" 2>/dev/null
+  # Until all five are seen (services start slowly on a loaded machine), at most 5 listings;
+  # the range-4 control can never see the fifth: it and the sixth participant never contact
+  # each other (both have participant ids >= 4).
+  local seen=0 try
+  for try in 1 2 3 4 5; do
+    sleep 1
+    ip netns exec "$ns" "$bin/hector" node list --json --timeout 4 --profile "$profile" \
+      --domain-id "$domain" --namespace "peers-$tag" > "$work/$name.json" 2>/dev/null
+    seen=$(python3 -c 'import json,sys; print(sum(1 for n in json.load(open(sys.argv[1]))["nodes"] if n["state"]=="ready" and not n["stale"]))' "$work/$name.json" 2>/dev/null || echo 0)
+    [[ "$seen" -ge 5 ]] && break
+  done
   kill -TERM "${pids[@]}" 2>/dev/null
   wait "${pids[@]}" 2>/dev/null
-  python3 -c 'import json,sys; print(sum(1 for n in json.load(open(sys.argv[1]))["nodes"] if n["state"]=="ready" and not n["stale"]))' "$work/$name.json"
+  echo "$seen"
 }
 
 n32=$(count_nodes "$src/deploy/profiles/peers.xml" range32)

@@ -5,6 +5,8 @@
 // hash, retention that spares a job being fetched, and every state change announced.
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include <condition_variable>
 #include <filesystem>
 #include <mutex>
@@ -361,6 +363,11 @@ TEST(JobServer, ChunkedFetchesSpareTheirJobFromRetention) {
   EXPECT_EQ(f.Fetch(first, v2::kPayloadResult, 0, &s), big);  // the whole read completes
   const auto third = f.Call(Submit("ok:tiny", "s2")).jobs()[0].job();
   f.WaitTerminal(third);
+  // Retention runs after the job's terminal state is stored and announced: wait for it (bounded)
+  // rather than race it (this assertion failed once under a loaded machine).
+  for (int i = 0; i < 500 && (f.store->Find(first).has_value() || f.store->Find(second).has_value()); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
   EXPECT_FALSE(f.store->Find(first).has_value()) << "read finished: retention applies again";
   auto list = f.Call(Command(v2::kJobList));
   EXPECT_EQ(list.jobs().size(), 1u);

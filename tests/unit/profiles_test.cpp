@@ -56,11 +56,23 @@ TEST(Profiles, LocalhostIsLoopbackOnly) {
   EXPECT_TRUE(udp_loopback_only);
 }
 
-TEST(Profiles, LanUsesSharedMemoryAndUdp) {
+// lan.xml and peers.xml: UDPv4 only, no shared memory (issue 16, measured: lost heartbeats and
+// orphan port files with SHM; see the comments in the files).
+bool HasSharedMemory(const eprosima::fastdds::dds::DomainParticipantQos& qos) {
+  for (const auto& t : qos.transport().user_transports) {
+    if (dynamic_cast<const eprosima::fastdds::rtps::SharedMemTransportDescriptor*>(t.get())) return true;
+  }
+  return false;
+}
+
+TEST(Profiles, LanUsesUdpOnlyWithoutSharedMemory) {
   auto qos = LoadParticipant(Shipped("lan.xml"));
   ExpectLiveness(qos);
   EXPECT_FALSE(qos.transport().use_builtin_transports);
-  EXPECT_EQ(qos.transport().user_transports.size(), 2u);
+  ASSERT_EQ(qos.transport().user_transports.size(), 1u);
+  EXPECT_NE(dynamic_cast<const eprosima::fastdds::rtps::UDPv4TransportDescriptor*>(
+                qos.transport().user_transports[0].get()),
+            nullptr);
 }
 
 TEST(Profiles, PeersCoversThirtyTwoParticipantsPerHost) {
@@ -77,6 +89,7 @@ TEST(Profiles, PeersCoversThirtyTwoParticipantsPerHost) {
     }
   }
   EXPECT_TRUE(udp) << "peers.xml defines a UDPv4 transport";
+  EXPECT_FALSE(HasSharedMemory(qos));
 }
 
 TEST(Profiles, DiscoveryServerIsAClient) {
