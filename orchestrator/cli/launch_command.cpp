@@ -115,9 +115,10 @@ class Launcher {
   int Run() {
     const auto begin = Clock::now();
     int code = kExitOk;
-    std::string why;
+    std::string why = DistributeIdentities();
     for (auto stage : {LaunchPlanProcess::Stage::kDiscoveryServer, LaunchPlanProcess::Stage::kService,
                        LaunchPlanProcess::Stage::kOrchestrator}) {
+      if (!why.empty() || shutdown_.requested()) break;
       why = StartStage(stage);
       if (!why.empty() || shutdown_.requested()) break;
     }
@@ -144,6 +145,46 @@ class Launcher {
   }
 
  private:
+  /// With a security directory: each ssh host gets the CA, the governance and the identity of
+  /// each role it runs, at the same path (`scp -rp` keeps the key's mode 0600); local and
+  /// prefixed hosts read the directory in place. Returns "" or why it failed.
+  std::string DistributeIdentities() {
+    if (plan_.security_dir.empty()) return "";
+    for (const auto& host : plan_.hosts) {
+      if (host.ssh.empty()) continue;
+      std::vector<std::string> sources = {plan_.security_dir + "/ca",
+                                          plan_.security_dir + "/governance.p7s"};
+      for (const auto& p : plan_.processes) {
+        if (p.host == host.name && !p.identity_dir.empty() &&
+            std::find(sources.begin(), sources.end(), p.identity_dir) == sources.end()) {
+          sources.push_back(p.identity_dir);
+        }
+      }
+      if (sources.size() == 2) continue;
+      std::vector<std::vector<std::string>> steps = {
+          host.Wrap({"mkdir", "-p", "-m", "0700", plan_.security_dir})};
+      std::vector<std::string> scp = {"scp", "-o", "BatchMode=yes", "-rpq"};
+      scp.insert(scp.end(), sources.begin(), sources.end());
+      scp.push_back(host.ssh + ":" + plan_.security_dir + "/");
+      steps.push_back(scp);
+      for (const auto& argv : steps) {
+        SpawnOptions o;
+        o.argv = argv;
+        o.search_path = true;
+        o.stderr_path = log_dir_ + "/" + host.name + "-identities.log";
+        o.stop_with_parent = false;
+        const auto status = ReapWithin(Spawn(o), std::chrono::seconds(60));
+        if (!status || !WIFEXITED(*status) || WEXITSTATUS(*status) != 0) {
+          return "cannot copy the identities to " + host.name + " (" + Join(argv) + "): see " +
+                 o.stderr_path;
+        }
+      }
+      std::fprintf(stderr, "launch: identities copied to %s:%s\n", host.ssh.c_str(),
+                   plan_.security_dir.c_str());
+    }
+    return "";
+  }
+
   bool Spawned(const Running& r) const {
     return r.state == Running::State::kStarting || r.state == Running::State::kReady;
   }
