@@ -98,6 +98,11 @@ add_test(NAME integration.MultiHost.ThreeHostsLaunchPatmRestartAndCleanStop
 set_tests_properties(integration.MultiHost.ThreeHostsLaunchPatmRestartAndCleanStop PROPERTIES
   LABELS integration TIMEOUT 300 RUN_SERIAL TRUE FIXTURES_REQUIRED "dds;netns")
 
+add_test(NAME integration.Launch.LocalStartFailureRestartLimitAndStop
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/launch_local_test.sh
+                 ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} 27)
+set_tests_properties(integration.Launch.LocalStartFailureRestartLimitAndStop PROPERTIES
+  LABELS integration TIMEOUT 180 RESOURCE_LOCK dds_processes FIXTURES_REQUIRED dds)
 add_test(NAME integration.MultiHost.PeersProfileDiscoversMoreThanFourParticipantsWithoutMulticast
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/peers_discovery_test.sh
                  ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR} 23)

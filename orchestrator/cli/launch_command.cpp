@@ -135,9 +135,13 @@ class Launcher {
     } else if (shutdown_.signal_number() != 0) {
       std::fprintf(stderr, "launch: signal %d: stopping\n", shutdown_.signal_number());
     }
-    const int unclean = StopAll();
+    const int failed = static_cast<int>(std::count_if(running_.begin(), running_.end(), [](const Running& r) {
+      return r.state == Running::State::kFailed;
+    }));
+    const int unclean = StopAll() + failed;
     if (unclean > 0) {
-      std::fprintf(stderr, "launch: %d process(es) did not stop cleanly (see above and their logs)\n",
+      std::fprintf(stderr,
+                   "launch: %d process(es) failed or did not stop cleanly (see above and their logs)\n",
                    unclean);
       if (code == kExitOk) code = kExitInvalid;
     }
