@@ -1,11 +1,13 @@
 // `hector node list [--json] [--timeout S] [--all-namespaces]`: hector processes from discovery.
 // `hector node info NAME [--json]`: one process — its NodeStatus and its endpoints with their QoS.
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 
 #include "commands.hpp"
+#include "hector/common/clock.hpp"
 #include "hector/dds/node_lister.hpp"
 #include "hector/dds/participant.hpp"
 #include "monitor_support.hpp"
@@ -82,11 +84,17 @@ int RunInfo(const dds::CommonFlags& flags, const Args& a) {
   }
   std::stable_sort(endpoints.begin(), endpoints.end(),
                    [](const auto& x, const auto& y) { return x.IsWriter() && !y.IsWriter(); });
-  // NodeStatus v1 carries no start time: uptime is not known (heartbeat_seq counts its 1 s
-  // heartbeats plus state changes).
+  // The start time travels as a participant property (hector.started_at_ms, by its host's
+  // clock; NodeStatus v1 has no field for it): the uptime is by this host's clock against it.
+  const long long now_ms = std::chrono::duration_cast<std::chrono::milliseconds>(
+                               std::chrono::system_clock::now().time_since_epoch())
+                               .count();
+  const bool has_start = node->started_at_ms > 0;
+  const double uptime_s = has_start ? static_cast<double>(now_ms - node->started_at_ms) * 1e-3 : 0.0;
   if (a.json) {
     nlohmann::json out = dds::ToJson(*node);
-    out["uptime_s"] = nullptr;
+    out["started_at"] = has_start ? nlohmann::json(IsoUtc(node->started_at_ms)) : nlohmann::json(nullptr);
+    out["uptime_s"] = has_start ? nlohmann::json(uptime_s) : nlohmann::json(nullptr);
     out["endpoints"] = nlohmann::json::array();
     for (const auto& e : endpoints) {
       auto j = dds::ToJson(e, std::nullopt);  // ordered_json: key order as `topic info -v`
@@ -107,12 +115,17 @@ int RunInfo(const dds::CommonFlags& flags, const Args& a) {
   if (n.has_status) {
     std::printf(
         "Load: %.3f\nRequests served: %llu\nPer-point cost: %.6f s\n"
-        "Heartbeats: %llu (last received %.1f s ago)\n"
-        "Uptime: not carried by NodeStatus v1 (about one heartbeat per second)\n",
+        "Heartbeats: %llu (last received %.1f s ago)\n",
         n.load, static_cast<unsigned long long>(n.requests_served), n.per_point_cost_s,
         static_cast<unsigned long long>(n.heartbeat_seq), n.heartbeat_age_s);
   } else {
     std::printf("Status: no NodeStatus received within %.1f s\n", a.timeout_s);
+  }
+  if (has_start) {
+    std::printf("Started: %s (its host's clock)\nUptime: %.1f s\n", IsoUtc(n.started_at_ms).c_str(),
+                uptime_s);
+  } else {
+    std::printf("Uptime: unknown (the process does not announce its start)\n");
   }
   std::printf("Endpoints: %zu\n", endpoints.size());
   for (const auto& e : endpoints) {

@@ -122,7 +122,7 @@ for _ in $(seq 1 120); do
   grep -q 'engine-h2 on h2 ready again' "$work/launch.err" && break
   sleep 0.5
 done
-grep -q 'engine-h2 on h2 ready again' "$work/launch.err" || { keep=1; fail "the engine was not restarted: $(cat "$work/launch.err")"; }
+grep -q 'engine-h2 on h2 ready again' "$work/launch.err" || { keep=1; fail "the engine was not restarted: $(cat "$work/launch.err"; echo "launch $launch_pid: $(cat /proc/$launch_pid/wchan 2>/dev/null)"; ps -o pid,stat,wchan:20,args --ppid "$launch_pid")"; }
 log "launch restarted the engine"
 on_host 2 "$bin/hector" run "$mission" --services existing --quiet --json "$work/svc2.json" "${bus[@]}" \
   2> "$work/run2.err" || { rc2=$?; keep=1; fail "PATM after the restart (exit $rc2, work $work): $(cat "$work/run2.err")"; }

@@ -2,6 +2,8 @@
 // + a namespace of its own.
 #include <gtest/gtest.h>
 
+#include <chrono>
+
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -29,6 +31,7 @@ std::string InstanceOf(const std::string& ns, long pid) {
 
 TEST(Node, InfoShowsThePidStatusAndTopicsWithQosOfARunningService) {
   const auto ns = UniqueNamespace("nodeinfo");
+  const auto before_spawn = std::chrono::steady_clock::now();
   auto trim = SpawnService("hector-trim", ns);
   const auto name = InstanceOf(ns, trim.pid());
   ASSERT_FALSE(name.empty()) << "hector-trim (pid " << trim.pid() << ") never listed ready";
@@ -43,7 +46,14 @@ TEST(Node, InfoShowsThePidStatusAndTopicsWithQosOfARunningService) {
   EXPECT_EQ(j["state"], "ready");
   EXPECT_EQ(j["interface_hash"].get<std::string>().size(), 64u);
   EXPECT_EQ(j["requests_served"], 0);
-  EXPECT_TRUE(j["uptime_s"].is_null()) << "NodeStatus v1 carries no start time";
+  // Uptime from the start the process announces (same machine, same clock here): between 0 and
+  // the time since this test spawned it.
+  const double since_spawn_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - before_spawn).count();
+  ASSERT_TRUE(j["uptime_s"].is_number()) << j.dump(2);
+  EXPECT_GE(j["uptime_s"].get<double>(), 0.0);
+  EXPECT_LE(j["uptime_s"].get<double>(), since_spawn_s + 0.5);
+  EXPECT_TRUE(j["started_at"].is_string());
   EXPECT_GE(j["heartbeat_seq"].get<int>(), 1);
   auto find = [&](const std::string& kind, const std::string& topic) {
     for (const auto& e : j["endpoints"]) {

@@ -15,6 +15,13 @@ std::string HostName() {
   return std::string(buf.data());
 }
 
+long long ProcessStartUnixMs() {
+  static const long long start = std::chrono::duration_cast<std::chrono::milliseconds>(
+                                     std::chrono::system_clock::now().time_since_epoch())
+                                     .count();
+  return start;
+}
+
 std::string MakeInstanceId(const std::string& role, const std::string& instance_name) {
   if (!instance_name.empty()) return instance_name;
   auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(

@@ -36,6 +36,11 @@ struct StatusSample {
   /// A newer heartbeat (higher seq) arrived during this listing: the node is beating now. The
   /// first sample may be a replay of the writer's last one, however old.
   bool advanced = false;
+  /// When the first sample of this node arrived in this listing: a heartbeat can only be expected
+  /// to advance kHeartbeatProof after it (behind a discovery server the first sample can arrive
+  /// a second or more into the listing; measured from the listing's start, live nodes were
+  /// called stale).
+  std::chrono::steady_clock::time_point first_received;
 };
 
 void Drain(fdds::DataReader* reader, std::map<std::string, StatusSample>& out) {
@@ -47,7 +52,7 @@ void Drain(fdds::DataReader* reader, std::map<std::string, StatusSample>& out) {
       const bool alive = info.instance_state == fdds::ALIVE_INSTANCE_STATE;
       auto it = out.find(sample.instance_id());
       if (it == out.end()) {
-        out[sample.instance_id()] = {sample, alive, now, false};
+        out[sample.instance_id()] = {sample, alive, now, false, now};
       } else {
         auto& s = it->second;
         if (sample.heartbeat_seq() != s.status.heartbeat_seq()) {
@@ -113,8 +118,12 @@ std::vector<NodeEntry> ListNodes(Participant& participant, const NodeListOptions
       any = true;
       if (p.Property("hector.interface_hash") != self.interface_hash) continue;
       auto it = statuses.find(p.Property("hector.instance"));
-      // Complete once every node's heartbeat advanced (it beats now), or kHeartbeatProof passed.
-      if (it == statuses.end() || (!it->second.advanced && now - start < kHeartbeatProof)) complete = false;
+      // Complete once every node's heartbeat advanced (it beats now), or kHeartbeatProof passed
+      // since its first sample here.
+      if (it == statuses.end() ||
+          (!it->second.advanced && now - it->second.first_received < kHeartbeatProof)) {
+        complete = false;
+      }
     }
     complete = complete && any;
     if (now - start >= options.min_wait && complete && now - last_change >= options.settle) break;
@@ -123,7 +132,7 @@ std::vector<NodeEntry> ListNodes(Participant& participant, const NodeListOptions
   participant.subscriber()->delete_datareader(reader);
 
   const auto now = std::chrono::steady_clock::now();
-  const bool proof_waited = now - start >= kHeartbeatProof;
+  auto proof_waited = [&](const StatusSample& s) { return now - s.first_received >= kHeartbeatProof; };
   auto age_s = [&](const StatusSample& s) { return std::chrono::duration<double>(now - s.received).count(); };
   std::vector<NodeEntry> nodes;
   std::map<std::string, bool> seen;
@@ -135,6 +144,7 @@ std::vector<NodeEntry> ListNodes(Participant& participant, const NodeListOptions
     e.role = p.Property("hector.role");
     e.host = p.Property("hector.host");
     e.pid = std::strtol(p.Property("hector.pid").c_str(), nullptr, 10);
+    e.started_at_ms = std::strtoll(p.Property("hector.started_at_ms").c_str(), nullptr, 10);
     e.interface_hash = p.Property("hector.interface_hash");
     e.version = p.Property("hector.version");
     e.namespace_name = p.Property("hector.namespace");
@@ -155,7 +165,7 @@ std::vector<NodeEntry> ListNodes(Participant& participant, const NodeListOptions
       // participant is still in discovery; its first sample here was a replay).
       e.stale = !it->second.alive ||
                 e.heartbeat_age_s * 1000.0 > static_cast<double>(options.stale_after.count()) ||
-                (!it->second.advanced && proof_waited);
+                (!it->second.advanced && proof_waited(it->second));
     } else if (e.compatible) {
       e.stale = true;  // discovered but never sent a status within the wait
     }

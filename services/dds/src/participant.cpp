@@ -291,6 +291,8 @@ Participant::Participant(ParticipantOptions options)
   add("hector.version", std::string(Version()));
   add("hector.host", HostName());
   add("hector.pid", std::to_string(getpid()));
+  // Its start (wall clock of its host): `node info` shows it and the uptime it implies.
+  add("hector.started_at_ms", std::to_string(ProcessStartUnixMs()));
 
   listener_ = std::make_unique<Listener>(graph_.get());
   // A participant listener with the default mask swallows every reader's on_data_available
