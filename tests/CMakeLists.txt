@@ -77,6 +77,12 @@ hector_gtest(trim_service_test integration DOMAIN 13 LOCK TIMEOUT 120
              SOURCES integration/trim_service_test.cpp LIBS hector_dds nlohmann_json::nlohmann_json)
 add_dependencies(trim_service_test hector-trim hector)
 
+# DDS Security (issue 16 item 4): security init, roles on a secure bus, encryption on the wire
+# between two network namespaces (needs root, which CI has; fails saying so otherwise).
+hector_gtest(security_test integration DOMAIN 65 LOCK TIMEOUT 600
+             SOURCES integration/security_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(security_test hector hector-trim hector-engine hector-emissions hector-orchestrator)
+
 # Benchmarks: separate executables, run by hand (docs/benchmarks.md), never a ctest.
 add_executable(hector-rpc-bench bench/rpc_bench.cpp)
 target_link_libraries(hector-rpc-bench PRIVATE hector_test_support hector_dds)

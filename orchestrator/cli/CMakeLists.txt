@@ -7,11 +7,13 @@ target_link_libraries(hector PRIVATE hector_config hector_mission_config hector_
 target_sources(hector PRIVATE engine_command.cpp)
 target_link_libraries(hector PRIVATE hector_engine_node hector_engine_config)
 target_sources(hector PRIVATE run_command.cpp orchestrator_session.cpp study_session.cpp service_launcher.cpp trim_calibrate_command.cpp performance_command.cpp
-  payload_range_command.cpp jobs_command.cpp sweep_command.cpp launch_command.cpp)
+  payload_range_command.cpp jobs_command.cpp sweep_command.cpp launch_command.cpp security_command.cpp)
 target_link_libraries(hector PRIVATE hector_mission_job hector_mission_report hector_job_client
   hector_result_json)
 # `hector record` / `replay` (issue 16 item 5) and the helpers of the monitoring verbs.
 target_sources(hector PRIVATE record_command.cpp monitor_support.cpp)
 target_link_libraries(hector PRIVATE hector_record_file)
+# `hector security init` (issue 16 item 4): certificates and S/MIME documents with OpenSSL 3.
+target_link_libraries(hector PRIVATE OpenSSL::Crypto)
 hector_target_warnings(hector)
 install(TARGETS hector RUNTIME DESTINATION bin)

@@ -41,6 +41,8 @@ void AddTopicCommand(CLI::App& app, const dds::CommonFlags& flags, std::function
 void AddLaunchCommand(CLI::App& app, std::function<int()>& run);
 /// `hector record [info]` and `hector replay` (issue 16 item 5).
 void AddRecordCommands(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
+/// `hector security init DIR`: CA, identities, governance, permissions (issue 16 item 4).
+void AddSecurityCommand(CLI::App& app, std::function<int()>& run);
 /// submit, status (alias jobs), watch, cancel, results (issue 15).
 void AddJobCommands(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run);
 

@@ -31,6 +31,7 @@ int Main(int argc, char** argv) {
   cli::AddJobCommands(app, flags, run);
   cli::AddSweepCommand(app, flags, run);
   cli::AddLaunchCommand(app, run);
+  cli::AddSecurityCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -19,6 +19,7 @@ add_library(hector_dds STATIC
   src/replica_set.cpp
   src/client_options.cpp
   src/model_store.cpp
+  src/security.cpp
   ${PROJECT_BINARY_DIR}/generated/dds/builtin_qos.cpp)
 target_include_directories(hector_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hector_dds PUBLIC hector_common hector_idl fastrtps fastcdr CLI11::CLI11

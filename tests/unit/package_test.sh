@@ -14,7 +14,8 @@ list=$(dpkg-deb -c "$deb" | awk '{print $6}')
 fail=0
 for f in ./usr/bin/hector ./usr/bin/hector-trim ./usr/bin/hector-engine ./usr/bin/hector-emissions \
          ./usr/bin/hector-orchestrator ./usr/share/hector/profiles/localhost.xml \
-         ./usr/share/hector/profiles/discovery-server.xml ./usr/share/hector/data/missions/patm.textproto \
+         ./usr/share/hector/profiles/discovery-server.xml ./usr/share/hector/profiles/secure-localhost.xml \
+         ./usr/share/hector/profiles/secure-lan.xml ./usr/share/hector/data/missions/patm.textproto \
          ./usr/lib/systemd/system/hector-trim@.service ./usr/lib/systemd/system/hector-orchestrator@.service; do
   grep -qxF "$f" <<< "$list" || { echo "missing in the package: $f"; fail=1; }
 done

@@ -14,6 +14,7 @@
 #include "hector/common/errors.hpp"
 #include "hector/dds/log_routing.hpp"
 #include "hector/dds/profiles.hpp"
+#include "hector/dds/security.hpp"
 
 namespace hector {
 namespace {
@@ -112,6 +113,73 @@ TEST(Profiles, DiscoveryServerMonitorsAreSuperClientsOfTheSameServer) {
   ASSERT_EQ(m.m_DiscoveryServers.size(), 1u);
   EXPECT_EQ(m.m_DiscoveryServers.front().guidPrefix,
             client.wire_protocol().builtin.discovery_config.m_DiscoveryServers.front().guidPrefix);
+}
+
+std::string Property(const fdds::DomainParticipantQos& qos, const std::string& name) {
+  for (const auto& p : qos.properties().properties()) {
+    if (p.name() == name) return p.value();
+  }
+  return "";
+}
+
+void ExpectSecurePlugins(const fdds::DomainParticipantQos& qos) {
+  EXPECT_EQ(Property(qos, "dds.sec.auth.plugin"), "builtin.PKI-DH");
+  EXPECT_EQ(Property(qos, "dds.sec.access.plugin"), "builtin.Access-Permissions");
+  EXPECT_EQ(Property(qos, "dds.sec.crypto.plugin"), "builtin.AES-GCM-GMAC");
+  // The per-process files come from --identity, never from the shipped profile.
+  EXPECT_EQ(Property(qos, "dds.sec.auth.builtin.PKI-DH.identity_certificate"), "");
+}
+
+// The secure profiles are the plain ones plus the DDS Security plugins (issue 16 item 4).
+TEST(Profiles, SecureLocalhostIsLocalhostWithTheSecurityPlugins) {
+  auto qos = LoadParticipant(Shipped("secure-localhost.xml"));
+  ExpectLiveness(qos);
+  ExpectSecurePlugins(qos);
+  EXPECT_FALSE(qos.transport().use_builtin_transports);
+  ASSERT_EQ(qos.transport().user_transports.size(), 1u);
+  auto u = std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(
+      qos.transport().user_transports.front());
+  ASSERT_TRUE(u);
+  EXPECT_EQ(u->interfaceWhiteList, std::vector<std::string>{"127.0.0.1"});
+}
+
+TEST(Profiles, SecureLanIsLanWithTheSecurityPlugins) {
+  auto qos = LoadParticipant(Shipped("secure-lan.xml"));
+  ExpectLiveness(qos);
+  ExpectSecurePlugins(qos);
+  EXPECT_FALSE(qos.transport().use_builtin_transports);
+  EXPECT_EQ(qos.transport().user_transports.size(), 2u);
+}
+
+std::string IdentityError(const std::string& profile, const std::string& identity) {
+  auto qos = LoadParticipant(profile);
+  dds::ParticipantOptions o;
+  o.profile = profile;
+  o.identity = identity;
+  try {
+    dds::ApplyIdentity(o, qos);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Profiles, SecureProfileWithoutIdentityIsAStartupErrorNamingProfileAndFlag) {
+  const auto e = IdentityError(Shipped("secure-localhost.xml"), "");
+  EXPECT_NE(e.find("secure-localhost.xml"), std::string::npos) << e;
+  EXPECT_NE(e.find("--identity"), std::string::npos) << e;
+}
+
+TEST(Profiles, IdentityWithAPlainProfileIsAStartupError) {
+  const auto e = IdentityError(Shipped("localhost.xml"), "/tmp/sec/trim");
+  EXPECT_NE(e.find("localhost.xml"), std::string::npos) << e;
+  EXPECT_NE(e.find("--identity"), std::string::npos) << e;
+  EXPECT_NE(e.find("needs a secure profile"), std::string::npos) << e;
+}
+
+TEST(Profiles, IdentityWithoutItsFilesNamesTheMissingFile) {
+  const auto e = IdentityError(Shipped("secure-lan.xml"), "/nonexistent/sec/trim");
+  EXPECT_NE(e.find("/nonexistent/sec/ca/identity_ca.pem"), std::string::npos) << e;
 }
 
 TEST(Profiles, BuiltinTopicQos) {

@@ -17,7 +17,9 @@
 
 #include "hector/common/identity.hpp"
 #include "hector/common/sha256.hpp"
+#include "hector/common/errors.hpp"
 #include "hector/dds/profiles.hpp"
+#include "hector/dds/replica_set.hpp"
 #include "hector/dds/request_client.hpp"
 #include "job_msgsPubSubTypes.h"
 
@@ -119,6 +121,11 @@ struct JobClient::Impl {
   dds::Participant& participant;
   JobClientOptions options;
   std::unique_ptr<CommandClient> client;
+  // Read-only (a participant whose DDS Security permissions refuse the command writer, the
+  // observer role): no client; status and lists come from the progress topic (TRANSIENT_LOCAL,
+  // the last state of every job) and the orchestrators from their node status.
+  std::string read_only_reason;
+  std::unique_ptr<dds::ReplicaSet> orchestrator_status;
   std::mutex mutex;
   std::condition_variable cv;
   std::map<std::string, std::pair<std::uint64_t, v2::JobProgress>> latest;  // job -> (seq, sample)
@@ -139,7 +146,13 @@ struct JobClient::Impl {
     co.timeout = options.command_timeout;
     co.max_attempts = 4;
     co.window = 16;
-    client = std::make_unique<CommandClient>(participant, co);
+    try {
+      client = std::make_unique<CommandClient>(participant, co);
+    } catch (const ConfigError& e) {
+      if (participant.options().identity.empty()) throw;  // without security it is a real failure
+      read_only_reason = e.what();
+      orchestrator_status = std::make_unique<dds::ReplicaSet>(participant, "orchestrator");
+    }
     progress_reader = std::make_unique<Reader<v2::JobProgress, v2::JobProgressPubSubType>>(
         participant, dds::topics::kJobProgress, dds::kJobProgressReaderProfile, [this](v2::JobProgress&& s) {
           {
@@ -167,8 +180,29 @@ struct JobClient::Impl {
         });
   }
 
+  /// Throws kDenied when this participant may not write job commands (read-only).
+  void RequireCommands() const {
+    if (client) return;
+    throw JobError("kDenied", std::string("refused: the job command writer could not be created: the DDS Security "
+                                          "permissions of --identity ") +
+                                  participant.options().identity + " do not allow publishing " +
+                                  dds::topics::kJobCommand + " (the observer role only reads status and progress; "
+                                  "Fast DDS: " + read_only_reason + ")");
+  }
+
+  /// Read-only: the last progress sample of `job`, waiting up to 2 s for the orchestrators'
+  /// progress writers to deliver their history.
+  std::optional<JobStatus> Latest(const std::string& job) {
+    std::unique_lock lock(mutex);
+    cv.wait_for(lock, std::chrono::seconds(2), [&] { return latest.count(job) != 0; });
+    auto it = latest.find(job);
+    if (it == latest.end()) return std::nullopt;
+    return FromWire(it->second.second.info());
+  }
+
   /// One command to `target`; throws JobError unless the reply is kOk (or `accept` accepts it).
   v2::JobCommandReply Call(v2::JobCommand command, const std::string& target, dds::CallResult<v2::JobCommandReply>* out = nullptr) {
+    RequireCommands();
     auto r = client->Submit(std::move(command), target).get();
     if (out != nullptr) *out = r;
     if (!r.reply) {
@@ -212,6 +246,22 @@ JobClient::~JobClient() = default;
 
 std::vector<std::string> JobClient::Orchestrators(std::chrono::milliseconds wait,
                                                   std::chrono::milliseconds settle) {
+  if (!impl_->client) {  // read-only: the orchestrators' node status
+    std::vector<std::string> ready;
+    const auto until = std::chrono::steady_clock::now() + wait;
+    while ((ready = impl_->orchestrator_status->Poll()).empty() && std::chrono::steady_clock::now() < until) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    const auto settled = impl_->created + settle;
+    while (std::chrono::steady_clock::now() < settled) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (settle.count() > 0) ready = impl_->orchestrator_status->Poll();
+    {  // and their progress history, before List() reads it
+      std::unique_lock lock(impl_->mutex);
+      impl_->cv.wait_for(lock, std::chrono::seconds(2),
+                         [&] { return impl_->progress_writers >= static_cast<int>(ready.size()); });
+    }
+    return ready;
+  }
   auto& c = *impl_->client;
   c.WaitForReplicas(1, wait);
   const auto until = std::chrono::steady_clock::now() + settle;
@@ -230,6 +280,7 @@ const std::vector<std::string>& JobClient::refusals() const { return impl_->refu
 JobStatus JobClient::Submit(const std::string& bundle, int priority, std::string submission_id,
                             const std::string& prefer) {
   impl_->refusals.clear();
+  impl_->RequireCommands();
   if (submission_id.empty()) submission_id = RandomUuid();
   auto orchestrators = Orchestrators(impl_->options.orchestrator_wait,
                                      std::chrono::milliseconds(prefer.empty() ? 0 : 1000));
@@ -295,11 +346,26 @@ JobStatus JobClient::Submit(const std::string& bundle, int priority, std::string
 }
 
 JobStatus JobClient::Status(const std::string& job) {
+  if (!impl_->client) {
+    const std::string target = OrchestratorOf(job);
+    if (auto s = impl_->Latest(job)) return *s;
+    throw JobError("kBadRequest", "no job '" + job + "' on orchestrator " + target +
+                                      " (read-only: not in the job progress topic)");
+  }
   return FromWire(impl_->Call(Command(v2::kJobStatus, job), OrchestratorOf(job)).jobs().at(0));
 }
 
 std::vector<JobStatus> JobClient::List() {
   std::vector<JobStatus> out;
+  if (!impl_->client) {  // read-only: every job the progress topic knows, newest first per orchestrator
+    Orchestrators(std::chrono::milliseconds(2000), std::chrono::milliseconds(1500));
+    std::lock_guard lock(impl_->mutex);
+    for (const auto& [job, sample] : impl_->latest) out.push_back(FromWire(sample.second.info()));
+    std::sort(out.begin(), out.end(), [](const JobStatus& a, const JobStatus& b) {
+      return a.orchestrator != b.orchestrator ? a.orchestrator < b.orchestrator : a.submitted_at_ms > b.submitted_at_ms;
+    });
+    return out;
+  }
   for (const auto& o : Orchestrators(std::chrono::milliseconds(2000), std::chrono::milliseconds(1500))) {
     const auto reply = impl_->Call(Command(v2::kJobList), o);  // kept alive: jobs() refers into it
     for (const auto& j : reply.jobs()) out.push_back(FromWire(j));
@@ -308,6 +374,7 @@ std::vector<JobStatus> JobClient::List() {
 }
 
 JobStatus JobClient::Cancel(const std::string& job) {
+  impl_->RequireCommands();
   return FromWire(impl_->Call(Command(v2::kJobCancel, job), OrchestratorOf(job)).jobs().at(0));
 }
 

@@ -20,6 +20,12 @@ class SpdlogConsumer final : public fdds::LogConsumer {
         spdlog::error("fastdds {}: {}", category, entry.message);
         break;
       case fdds::Log::Kind::Warning:
+        // DDS Security: messages of a peer that arrive before its key tokens (during every
+        // handshake, dozens per peer, harmless: reliable repair resends them) — debug only.
+        if (entry.message == "No key material yet") {
+          spdlog::debug("fastdds {}: {}", category, entry.message);
+          break;
+        }
         spdlog::warn("fastdds {}: {}", category, entry.message);
         break;
       default:

@@ -20,6 +20,7 @@
 #include "hector/common/identity.hpp"
 #include "hector/dds/log_routing.hpp"
 #include "hector/dds/profiles.hpp"
+#include "hector/dds/security.hpp"
 
 namespace hector::dds {
 
@@ -282,6 +283,7 @@ Participant::Participant(ParticipantOptions options)
     discovery.discoveryServer_client_syncperiod = eprosima::fastrtps::Duration_t(0, 100000000);
   }
   qos.name(options_.instance_id);
+  ApplyIdentity(options_, qos);
   auto& props = qos.properties().properties();
   auto add = [&](const std::string& k, const std::string& v) { props.emplace_back(k, v, true); };
   add("hector.role", options_.role);

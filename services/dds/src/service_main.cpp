@@ -34,6 +34,9 @@ void AddCommonFlags(CLI::App& app, CommonFlags& flags) {
                  "[ID@]HOST[:PORT] of a fast-discovery-server (default port 11811, id 0): this "
                  "process becomes its CLIENT (monitors: SUPER_CLIENT) whatever the profile says")
       ->envname("HECTOR_DISCOVERY_SERVER");
+  app.add_option("--identity", flags.identity,
+                 "DDS Security identity: <dir of hector security init>/<role> (secure profiles only)")
+      ->envname("HECTOR_IDENTITY");
 }
 
 ParticipantOptions ToParticipantOptions(const CommonFlags& flags, std::string role,
@@ -43,6 +46,7 @@ ParticipantOptions ToParticipantOptions(const CommonFlags& flags, std::string ro
   options.namespace_name = flags.namespace_name;
   options.profile = flags.profile;
   options.discovery_server = flags.discovery_server;
+  options.identity = flags.identity;
   options.role = std::move(role);
   options.instance_id = std::move(instance_id);
   return options;

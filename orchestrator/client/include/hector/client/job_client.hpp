@@ -54,7 +54,8 @@ struct JobEvent {
 };
 
 /// A command refused or failed: `code` is the v1 status code name (kBadRequest, kUnavailable,
-/// kTimeout…), or kBusy when every orchestrator refused a submit (full or stopping).
+/// kTimeout…), kBusy when every orchestrator refused a submit (full or stopping), or kDenied when
+/// DDS Security refused this participant the command writer (read-only client).
 class JobError : public std::runtime_error {
  public:
   JobError(std::string code, const std::string& message)
@@ -77,7 +78,10 @@ using hector::IsoUtc;
 
 class JobClient {
  public:
-  /// Creates the command client and the progress and point readers on `participant`.
+  /// Creates the command client and the progress and point readers on `participant`. With DDS
+  /// Security permissions that refuse the command writer (--identity of the observer role) the
+  /// client is read-only: Orchestrators, Status, List and Watch work from the node status and
+  /// progress topics, every other verb throws JobError kDenied saying why.
   explicit JobClient(dds::Participant& participant, JobClientOptions options = {});
   ~JobClient();
   JobClient(const JobClient&) = delete;

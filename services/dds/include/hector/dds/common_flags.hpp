@@ -15,6 +15,7 @@ struct CommonFlags {
   /// `[ID@]HOST[:PORT]` of a Fast DDS discovery server (fast-discovery-server -i ID, default
   /// port 11811); empty = the profile's discovery (ParticipantOptions::discovery_server).
   std::string discovery_server;
+  std::string identity;     // --identity: DDS Security identity directory (secure profiles)
 };
 
 /// Adds --domain-id --namespace --profile --log-level --discovery-server to `app` (and, through fallthrough, accepts

@@ -29,6 +29,9 @@ struct ParticipantOptions {
   /// Fast DDS discovery server — CLIENT, or SUPER_CLIENT for a monitor — so one profile file
   /// serves every deployment and `hector launch` points everyone at the server it starts.
   std::string discovery_server;
+  /// DDS Security (issue 16 item 4): <security dir>/<role> made by `hector security init`. A secure
+  /// profile requires it and any other profile refuses it (ApplyIdentity, security.hpp).
+  std::string identity;
   /// Throws ConfigError on a domain outside 0..232 or an empty role/instance/namespace.
   void Validate() const;
 };

@@ -19,6 +19,7 @@
 #include "hector/dds/convert.hpp"
 #include "hector/dds/participant.hpp"
 #include "hector/dds/profiles.hpp"
+#include "hector/dds/security.hpp"
 #include "hector/dds/work_queue.hpp"
 
 namespace hector::dds {
@@ -71,12 +72,14 @@ class RequestServer final : public ServerBase {
     auto* rep_topic = participant_.GetTopic(reply_topic, fdds::TypeSupport(new ReplyPubSub()));
     writer_ = participant_.publisher()->create_datawriter_with_profile(rep_topic, kRpcWriterProfile);
     if (writer_ == nullptr) {
-      throw ConfigError({reply_topic}, "datawriter", kRpcWriterProfile, "must be created");
+      throw ConfigError({reply_topic}, "datawriter", kRpcWriterProfile,
+                        MustBeCreatedRule(participant_.options(), true));
     }
     reader_ = participant_.subscriber()->create_datareader_with_profile(
         req_topic, kRpcReaderProfile, &listener_, fdds::StatusMask::data_available());
     if (reader_ == nullptr) {
-      throw ConfigError({request_topic}, "datareader", kRpcReaderProfile, "must be created");
+      throw ConfigError({request_topic}, "datareader", kRpcReaderProfile,
+                        MustBeCreatedRule(participant_.options(), false));
     }
   }
 

@@ -13,6 +13,7 @@
 #include "hector/common/errors.hpp"
 #include "hector/dds/participant.hpp"
 #include "hector/dds/profiles.hpp"
+#include "hector/dds/security.hpp"
 
 namespace hector::dds {
 
@@ -32,12 +33,14 @@ class RpcChannel {
     auto* rep = participant_.GetTopic(reply_topic, fdds::TypeSupport(new ReplyPubSub()));
     writer_ = participant_.publisher()->create_datawriter_with_profile(req, kRpcWriterProfile);
     if (writer_ == nullptr) {
-      throw ConfigError({request_topic}, "datawriter", kRpcWriterProfile, "must be created");
+      throw ConfigError({request_topic}, "datawriter", kRpcWriterProfile,
+                        MustBeCreatedRule(participant_.options(), true));
     }
     reader_ = participant_.subscriber()->create_datareader_with_profile(
         rep, kRpcReaderProfile, &listener_, fdds::StatusMask::data_available());
     if (reader_ == nullptr) {
-      throw ConfigError({reply_topic}, "datareader", kRpcReaderProfile, "must be created");
+      throw ConfigError({reply_topic}, "datareader", kRpcReaderProfile,
+                        MustBeCreatedRule(participant_.options(), false));
     }
   }
 
