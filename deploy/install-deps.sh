@@ -15,8 +15,9 @@ packages=(
   libeigen3-dev libsundials-dev libgeographiclib-dev
   # documents, logging, command line, JSON output
   libprotobuf-dev protobuf-compiler libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev
-  # SHA-256 of model documents (models travel by hash)
-  libssl-dev
+  # SHA-256 of model documents (models travel by hash); hector security init (OpenSSL 3 C API) and
+  # its tests (the openssl CLI verifies the S/MIME documents)
+  libssl-dev openssl
   # the orchestrator's durable job store (issue 15)
   libsqlite3-dev
   # tests and benchmarks

@@ -86,8 +86,11 @@ ServiceSession OpenServices(const std::string& mode, int replicas, const dds::Co
   bool start_private = mode == "private";
   if (mode != "private") {
     make_participant();
-    auto ready = ReadyRoles(*s.participant, std::chrono::milliseconds(2000), roles,
-                            std::chrono::milliseconds(6000));
+    // DDS Security: every peer is authenticated (a PKI-DH handshake) before it appears — peers
+    // one by one up to ~1.7 s apart for four services on two cores (docs/security.md).
+    const bool secure = !s.use.identity.empty();
+    auto ready = ReadyRoles(*s.participant, std::chrono::milliseconds(secure ? 8000 : 2000), roles,
+                            std::chrono::milliseconds(secure ? 10000 : 6000));
     std::string missing;
     for (const auto& r : roles) {
       if (ready.count(r) == 0) missing += " hector-" + r;
@@ -100,6 +103,11 @@ ServiceSession OpenServices(const std::string& mode, int replicas, const dds::Co
       }
       start_private = true;  // auto: never a mix
     }
+  }
+  if (start_private && !s.use.identity.empty()) {
+    throw std::runtime_error("--services " + mode + ": with --identity (a secure profile) hector cannot start "
+                             "services: each needs its own role identity; start them with --identity "
+                             "<dir>/<role> (docs/security.md) and use --services existing");
   }
   if (start_private) {
     s.participant.reset();

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstring>
@@ -31,6 +32,16 @@ namespace fs = std::filesystem;
 const std::vector<std::string> kAllRoles = {"trim", "engine", "emissions", "orchestrator", "operator", "observer"};
 const std::vector<std::string> kServiceRoles = {"trim", "engine", "emissions", "orchestrator"};
 
+/// The path of a system tool (the test support runs argv[0] as a path, not through PATH).
+std::string Tool(const std::string& name) {
+  for (const char* dir : {"/usr/bin", "/usr/sbin", "/bin", "/sbin", "/usr/local/bin"}) {
+    const std::string p = std::string(dir) + "/" + name;
+    if (::access(p.c_str(), X_OK) == 0) return p;
+  }
+  ADD_FAILURE() << name << " is not installed (deploy/install-deps.sh installs it)";
+  return name;
+}
+
 std::string Profile(const std::string& name) { return SourcePath("deploy/profiles/" + name); }
 
 /// `hector security init DIR` for every role; the directory (asserts success).
@@ -42,7 +53,7 @@ std::string InitSecurity(const std::string& parent) {
 }
 
 std::string Subject(const std::string& cert) {
-  auto r = RunCommand({"openssl", "x509", "-in", cert, "-noout", "-subject", "-nameopt", "RFC2253"}, 20s);
+  auto r = RunCommand({Tool("openssl"), "x509", "-in", cert, "-noout", "-subject", "-nameopt", "RFC2253"}, 20s);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   std::string s = r.out;
   s.erase(std::remove(s.begin(), s.end(), '\n'), s.end());
@@ -51,7 +62,7 @@ std::string Subject(const std::string& cert) {
 
 /// `openssl smime -verify` of a signed document against the permissions CA: the document.
 CommandResult Verify(const std::string& dir, const std::string& p7s) {
-  return RunCommand({"openssl", "smime", "-verify", "-in", p7s, "-CAfile", dir + "/ca/permissions_ca.pem"}, 20s);
+  return RunCommand({Tool("openssl"), "smime", "-verify", "-in", p7s, "-CAfile", dir + "/ca/permissions_ca.pem"}, 20s);
 }
 
 TEST(SecurityInit, WritesVerifiableDocumentsAndPrivateKeys) {
@@ -87,7 +98,7 @@ TEST(SecurityInit, WritesVerifiableDocumentsAndPrivateKeys) {
     EXPECT_NE(perm.out.find("<default>DENY</default>"), std::string::npos) << role;
     EXPECT_NE(manifest.find(role + "\tCN=" + role + ",O=hector"), std::string::npos) << manifest;
     // The identity chains to the identity CA.
-    auto chain = RunCommand({"openssl", "verify", "-CAfile", dir + "/ca/identity_ca.pem", rd + "/cert.pem"}, 20s);
+    auto chain = RunCommand({Tool("openssl"), "verify", "-CAfile", dir + "/ca/identity_ca.pem", rd + "/cert.pem"}, 20s);
     EXPECT_EQ(chain.exit_code, 0) << role << ": " << chain.out << chain.err;
   }
   // The observer may not publish job commands; the operator may.
@@ -247,23 +258,23 @@ struct TwoHosts {
   bool ok = false;
   std::string error;
   static void Remove() {
-    RunCommand({"ip", "netns", "del", "hsecA"}, 20s);
-    RunCommand({"ip", "netns", "del", "hsecB"}, 20s);
+    RunCommand({Tool("ip"), "netns", "del", "hsecA"}, 20s);
+    RunCommand({Tool("ip"), "netns", "del", "hsecB"}, 20s);
   }
   TwoHosts() {
     Remove();  // a previous run killed on timeout
     const std::vector<std::vector<std::string>> steps = {
-        {"ip", "netns", "add", "hsecA"},
-        {"ip", "netns", "add", "hsecB"},
-        {"ip", "link", "add", "vsecA", "type", "veth", "peer", "name", "vsecB"},
-        {"ip", "link", "set", "vsecA", "netns", "hsecA"},
-        {"ip", "link", "set", "vsecB", "netns", "hsecB"},
-        {"ip", "-n", "hsecA", "addr", "add", "10.201.0.1/24", "dev", "vsecA"},
-        {"ip", "-n", "hsecB", "addr", "add", "10.201.0.2/24", "dev", "vsecB"},
-        {"ip", "-n", "hsecA", "link", "set", "lo", "up"},
-        {"ip", "-n", "hsecB", "link", "set", "lo", "up"},
-        {"ip", "-n", "hsecA", "link", "set", "vsecA", "up"},
-        {"ip", "-n", "hsecB", "link", "set", "vsecB", "up"},
+        {Tool("ip"), "netns", "add", "hsecA"},
+        {Tool("ip"), "netns", "add", "hsecB"},
+        {Tool("ip"), "link", "add", "vsecA", "type", "veth", "peer", "name", "vsecB"},
+        {Tool("ip"), "link", "set", "vsecA", "netns", "hsecA"},
+        {Tool("ip"), "link", "set", "vsecB", "netns", "hsecB"},
+        {Tool("ip"), "-n", "hsecA", "addr", "add", "10.201.0.1/24", "dev", "vsecA"},
+        {Tool("ip"), "-n", "hsecB", "addr", "add", "10.201.0.2/24", "dev", "vsecB"},
+        {Tool("ip"), "-n", "hsecA", "link", "set", "lo", "up"},
+        {Tool("ip"), "-n", "hsecB", "link", "set", "lo", "up"},
+        {Tool("ip"), "-n", "hsecA", "link", "set", "vsecA", "up"},
+        {Tool("ip"), "-n", "hsecB", "link", "set", "vsecB", "up"},
     };
     for (const auto& s : steps) {
       auto r = RunCommand(s, 20s);
@@ -280,7 +291,7 @@ struct TwoHosts {
   ~TwoHosts() { Remove(); }
   /// argv run inside `netns` with a private /dev/shm (one "host"), exec'd so the pid is the process's.
   static std::vector<std::string> On(const std::string& netns, const std::vector<std::string>& argv) {
-    std::vector<std::string> v = {"ip", "netns", "exec", netns, "unshare", "-m", "--propagation", "private",
+    std::vector<std::string> v = {Tool("ip"), "netns", "exec", netns, "unshare", "-m", "--propagation", "private",
                                   "sh", "-c", "mount -t tmpfs tmpfs /dev/shm && exec \"$0\" \"$@\""};
     v.insert(v.end(), argv.begin(), argv.end());
     return v;
@@ -313,7 +324,7 @@ std::string CaptureTrimRequest(const TwoHosts&, const std::string& profile, cons
   SpawnOptions to;
   to.stderr_path = dir + "/tcpdump.log";
   const std::string pcap = dir + "/capture.pcap";
-  auto tcpdump = ChildProcess::Spawn({"ip", "netns", "exec", "hsecB", "tcpdump", "-i", "vsecB", "-U", "-n", "-w", pcap, "udp"}, to);
+  auto tcpdump = ChildProcess::Spawn({Tool("ip"), "netns", "exec", "hsecB", "tcpdump", "-i", "vsecB", "--immediate-mode", "-U", "-n", "-w", pcap, "udp"}, to);
   for (int i = 0; i < 200 && ReadText(dir + "/tcpdump.log").find("listening on") == std::string::npos; ++i) {
     std::this_thread::sleep_for(50ms);
   }
@@ -342,7 +353,8 @@ std::string CaptureTrimRequest(const TwoHosts&, const std::string& profile, cons
   trim.Signal(SIGTERM);
   EXPECT_TRUE(trim.WaitFor(10s).has_value());
   const std::string captured = ReadText(pcap);
-  EXPECT_GT(captured.size(), 1000u) << "the capture of " << profile << " holds the exchange";
+  EXPECT_GT(captured.size(), 1000u) << "the capture of " << profile << " holds the exchange\n"
+                                    << ReadText(dir + "/tcpdump.log") << r.err;
   return captured;
 }
 
