@@ -122,20 +122,22 @@ std::string Property(const fdds::DomainParticipantQos& qos, const std::string& n
   return "";
 }
 
-void ExpectSecurePlugins(const fdds::DomainParticipantQos& qos) {
+/// A shipped secure profile: the liveness, no builtin transports, and the three plugins.
+fdds::DomainParticipantQos LoadSecure(const std::string& name) {
+  auto qos = LoadParticipant(Shipped(name));
+  ExpectLiveness(qos);
+  EXPECT_FALSE(qos.transport().use_builtin_transports);
   EXPECT_EQ(Property(qos, "dds.sec.auth.plugin"), "builtin.PKI-DH");
   EXPECT_EQ(Property(qos, "dds.sec.access.plugin"), "builtin.Access-Permissions");
   EXPECT_EQ(Property(qos, "dds.sec.crypto.plugin"), "builtin.AES-GCM-GMAC");
   // The per-process files come from --identity, never from the shipped profile.
   EXPECT_EQ(Property(qos, "dds.sec.auth.builtin.PKI-DH.identity_certificate"), "");
+  return qos;
 }
 
 // The secure profiles are the plain ones plus the DDS Security plugins (issue 16 item 4).
 TEST(Profiles, SecureLocalhostIsLocalhostWithTheSecurityPlugins) {
-  auto qos = LoadParticipant(Shipped("secure-localhost.xml"));
-  ExpectLiveness(qos);
-  ExpectSecurePlugins(qos);
-  EXPECT_FALSE(qos.transport().use_builtin_transports);
+  auto qos = LoadSecure("secure-localhost.xml");
   ASSERT_EQ(qos.transport().user_transports.size(), 1u);
   auto u = std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(
       qos.transport().user_transports.front());
@@ -144,10 +146,7 @@ TEST(Profiles, SecureLocalhostIsLocalhostWithTheSecurityPlugins) {
 }
 
 TEST(Profiles, SecureLanIsLanWithTheSecurityPlugins) {
-  auto qos = LoadParticipant(Shipped("secure-lan.xml"));
-  ExpectLiveness(qos);
-  ExpectSecurePlugins(qos);
-  EXPECT_FALSE(qos.transport().use_builtin_transports);
+  auto qos = LoadSecure("secure-lan.xml");
   EXPECT_EQ(qos.transport().user_transports.size(), 2u);
 }
 

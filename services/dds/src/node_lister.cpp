@@ -84,6 +84,7 @@ std::vector<NodeEntry> ListNodes(Participant& participant, const NodeListOptions
            (options.all_namespaces || p.Property("hector.namespace") == self.namespace_name);
   };
 
+  const auto min_wait = self.identity.empty() ? options.min_wait : std::max(options.min_wait, kSecureMinWait);
   std::map<std::string, StatusSample> statuses;
   auto start = std::chrono::steady_clock::now();
   auto deadline = start + options.timeout;
@@ -117,7 +118,7 @@ std::vector<NodeEntry> ListNodes(Participant& participant, const NodeListOptions
       if (it == statuses.end() || (!it->second.advanced && now - start < kHeartbeatProof)) complete = false;
     }
     complete = complete && any;
-    if (now - start >= options.min_wait && complete && now - last_change >= options.settle) break;
+    if (now - start >= min_wait && complete && now - last_change >= options.settle) break;
   }
   Drain(reader, statuses);
   participant.subscriber()->delete_datareader(reader);
