@@ -1,15 +1,11 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- hector secure LAN profile: lan.xml (multicast discovery, SHM on one host, UDPv4 between hosts,
-     lease 3 s, announcements 1 s) with DDS Security: PKI-DH authentication, Access-Permissions,
-     AES-GCM-GMAC. Every process needs --identity <dir of `hector security init`>/<role>. -->
+<!-- hector secure LAN profile: lan.xml (multicast discovery on every interface, UDPv4 within and
+     between hosts, no SHM, lease 3 s, announcements 1 s) with DDS Security: PKI-DH authentication,
+     Access-Permissions, AES-GCM-GMAC. Every process needs --identity <dir of `hector security
+     init`>/<role>. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
-      <transport_descriptor>
-        <transport_id>hector_shm</transport_id>
-        <type>SHM</type>
-        <segment_size>8388608</segment_size>
-      </transport_descriptor>
       <transport_descriptor>
         <transport_id>hector_udp</transport_id>
         <type>UDPv4</type>
@@ -28,7 +24,6 @@
         </propertiesPolicy>
         <useBuiltinTransports>false</useBuiltinTransports>
         <userTransports>
-          <transport_id>hector_shm</transport_id>
           <transport_id>hector_udp</transport_id>
         </userTransports>
         <builtin>

@@ -183,7 +183,13 @@ TEST(SecureBus, RolesDecideWhoSeesSubmitsAndCancelsAndTheMissionEqualsThePlainRu
   ASSERT_TRUE(bus.AllReady()) << bus.Logs();
 
   // The operator reads every topic: the services' topics are there (the control of the next check).
-  const auto seen = TopicNames(bus.As("operator", {"topic", "list", "--json", "--timeout", "3"}, 30s));
+  // (A fresh secure participant sees each peer's endpoints only after that peer's handshake, and
+  // a listing may end before the last one: a few listings.)
+  std::set<std::string> seen;
+  for (int attempt = 0; attempt < 5 && !(seen.count("hector/v1/trim/request") && seen.count("hector/v2/job/command"));
+       ++attempt) {
+    seen = TopicNames(bus.As("operator", {"topic", "list", "--json", "--timeout", "5"}, 30s));
+  }
   EXPECT_TRUE(seen.count("hector/v1/trim/request") && seen.count("hector/v2/job/command")) << bus.Logs();
 
   // A participant without an identity: none of the services' topics, no orchestrator.

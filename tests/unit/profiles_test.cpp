@@ -147,7 +147,12 @@ TEST(Profiles, SecureLocalhostIsLocalhostWithTheSecurityPlugins) {
 
 TEST(Profiles, SecureLanIsLanWithTheSecurityPlugins) {
   auto qos = LoadSecure("secure-lan.xml");
-  EXPECT_EQ(qos.transport().user_transports.size(), 2u);
+  ASSERT_EQ(qos.transport().user_transports.size(), 1u);  // UDPv4 on every interface, as lan.xml
+  auto u = std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(
+      qos.transport().user_transports.front());
+  ASSERT_TRUE(u);
+  EXPECT_TRUE(u->interfaceWhiteList.empty());
+  EXPECT_FALSE(HasSharedMemory(qos));
 }
 
 std::string IdentityError(const std::string& profile, const std::string& identity) {

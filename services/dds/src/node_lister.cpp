@@ -9,6 +9,7 @@
 
 #include "hector/common/errors.hpp"
 #include "hector/dds/profiles.hpp"
+#include "hector/dds/security.hpp"
 #include "node_statusPubSubTypes.h"
 
 namespace hector::dds {

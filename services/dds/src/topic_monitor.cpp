@@ -9,6 +9,7 @@
 
 #include "hector/common/errors.hpp"
 #include "hector/dds/profiles.hpp"
+#include "hector/dds/security.hpp"
 
 namespace hector::dds {
 
@@ -47,6 +48,8 @@ std::vector<DiscoveredEndpoint> CollectEndpoints(const Participant& participant,
     }
     return out;
   };
+  const auto min_wait =
+      participant.options().identity.empty() ? wait.min_wait : std::max(wait.min_wait, kSecureMinWait);
   auto start = std::chrono::steady_clock::now();
   auto deadline = start + wait.timeout;
   auto last_change = start;
@@ -69,7 +72,7 @@ std::vector<DiscoveredEndpoint> CollectEndpoints(const Participant& participant,
     // Nothing found is never "complete": discovery outliers reach 1.6 s (fastdds-notes), so with
     // nothing in scope the wait runs to the timeout. Nor is a picture in which a hector service
     // already discovered as a participant has announced no endpoint yet (EDP follows PDP).
-    if (now - start >= wait.min_wait && now - last_change >= wait.settle && !in_scope().empty() &&
+    if (now - start >= min_wait && now - last_change >= wait.settle && !in_scope().empty() &&
         ServicesAnnounced(participant, scope)) {
       break;
     }

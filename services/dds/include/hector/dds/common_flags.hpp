@@ -18,8 +18,8 @@ struct CommonFlags {
   std::string identity;     // --identity: DDS Security identity directory (secure profiles)
 };
 
-/// Adds --domain-id --namespace --profile --log-level --discovery-server to `app` (and, through fallthrough, accepts
-/// them after any subcommand).
+/// Adds --domain-id --namespace --profile --log-level --discovery-server --identity to `app`
+/// (and, through fallthrough, accepts them after any subcommand).
 void AddCommonFlags(CLI::App& app, CommonFlags& flags);
 
 /// The participant identity of a process started with `flags`.

@@ -33,11 +33,6 @@ struct NodeEntry {
 /// no new heartbeat of a node calls it stale.
 inline constexpr std::chrono::milliseconds kHeartbeatProof{1500};
 
-/// With DDS Security a peer appears only once its authentication handshake is done, and four
-/// services' handshakes finished up to 1.7 s apart (2 cores, docs/security.md): a secure listing
-/// waits at least this long before it calls the picture stable (bounded by its timeout).
-inline constexpr std::chrono::milliseconds kSecureMinWait{2500};
-
 struct NodeListOptions {
   std::chrono::milliseconds timeout{2000};         // upper bound on the wait
   std::chrono::milliseconds settle{400};           // quiet period that ends the wait early

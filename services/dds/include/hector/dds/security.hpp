@@ -1,10 +1,17 @@
 #pragma once
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <chrono>
 #include <string>
 
 #include "hector/dds/participant.hpp"
 
 namespace hector::dds {
+
+/// With DDS Security a peer appears only once its authentication handshake is done, and four
+/// services' handshakes finished up to 1.7 s apart (2 cores, docs/security.md): a secure listing
+/// (`node list`, `topic list|info`) waits at least this long before it calls the picture stable
+/// (bounded by its timeout).
+inline constexpr std::chrono::milliseconds kSecureMinWait{2500};
 
 /// DDS Security of one participant (issue 16 item 4, docs/security.md). A secure profile
 /// (deploy/profiles/secure-*.xml) sets the builtin plugins (dds.sec.auth.plugin …); the files are
