@@ -9,6 +9,7 @@
 
 #include "hector/common/errors.hpp"
 #include "hector/dds/profiles.hpp"
+#include "hector/dds/security.hpp"
 #include "node_statusPubSubTypes.h"
 
 namespace hector::dds {
@@ -89,6 +90,7 @@ std::vector<NodeEntry> ListNodes(Participant& participant, const NodeListOptions
            (options.all_namespaces || p.Property("hector.namespace") == self.namespace_name);
   };
 
+  const auto min_wait = self.identity.empty() ? options.min_wait : std::max(options.min_wait, kSecureMinWait);
   std::map<std::string, StatusSample> statuses;
   auto start = std::chrono::steady_clock::now();
   auto deadline = start + options.timeout;
@@ -126,7 +128,7 @@ std::vector<NodeEntry> ListNodes(Participant& participant, const NodeListOptions
       }
     }
     complete = complete && any;
-    if (now - start >= options.min_wait && complete && now - last_change >= options.settle) break;
+    if (now - start >= min_wait && complete && now - last_change >= options.settle) break;
   }
   Drain(reader, statuses);
   participant.subscriber()->delete_datareader(reader);
