@@ -217,6 +217,12 @@ class Launcher {
       o.role = "cli";
       o.instance_id = MakeInstanceId("cli", "");
       o.monitor = true;  // SUPER_CLIENT behind a discovery server: sees every process
+      if (!plan_.security_dir.empty()) {
+        // A secured bus: the launcher only reads node status, so it takes the observer identity
+        // (least privilege), or the operator's when the directory has no observer.
+        const std::string observer = plan_.security_dir + "/observer";
+        o.identity = std::filesystem::exists(observer) ? observer : plan_.security_dir + "/operator";
+      }
       bus_ = std::make_unique<dds::Participant>(o);
     }
     return *bus_;
