@@ -1,23 +1,33 @@
 #!/usr/bin/env bash
 # The three-host transcript of docs/operations.md: three network-namespace "hosts" on a bridge
 # (multicast dropped), one launch document, the PATM from host 2, `node list` from host 3, stop.
-# Root only. usage: docs/examples/three_hosts_transcript.sh [BUILD_BIN_DIR]
+# With SECURE=1: multicast discovery, the secure-lan profile and identities from
+# `hector security init` (the launch gives each process its role's); the PATM runs as operator,
+# `node list` as observer, and a participant without an identity looks on.
+# Root only. usage: [SECURE=1] docs/examples/three_hosts_transcript.sh [BUILD_BIN_DIR]
 set -uo pipefail
 src="$(cd "$(dirname "$0")/../.." && pwd)"
 bin="$(realpath "${1:-$src/build/bin}")"
 work="$(mktemp -d /tmp/hector-three-hosts-XXXXXX)"
 source "$src/tests/support/netns.sh"
 trap 'netns_down; [[ -n "${KEEP:-}" ]] || rm -rf "$work"' EXIT
-netns_up "$$" 3 --no-multicast || exit 1
 show() { echo "\$ $*"; }
+if [[ -n "${SECURE:-}" ]]; then
+  netns_up "$$" 3 || exit 1
+  show "hector security init sec --domain-id 25 | tail -1"
+  "$bin/hector" security init "$work/sec" --domain-id 25 | tail -1 | sed "s|$work|/tmp/hector-three-hosts-XXXX|g"
+  bus_doc="profile: \"secure-lan\" security_dir: \"$work/sec\""
+else
+  netns_up "$$" 3 --no-multicast || exit 1
+  bus_doc='profile: "lan" discovery_server { host: "h1" }'
+fi
 {
   cat <<EOF2
 # proto-message: hector.doc.Launch
 header { kind: "launch" name: "three-hosts" version: 1 provenance { source: "assumed" } }
-profile: "lan"
+$bus_doc
 domain_id: 25
 namespace: "site-a"
-discovery_server { host: "h1" }
 restart { mode: "on-failure" max_restarts: 5 backoff_initial_s: 1 }
 EOF2
   for h in 1 2 3; do
@@ -35,11 +45,22 @@ nsenter --target "${NETNS_HOLDER[1]}" --mount --uts --net -- "$bin/hector" launc
 pid=$!
 for _ in $(seq 1 200); do grep -q 'processes ready' "$work/launch.err" && break; sleep 0.3; done
 cat "$work/launch.out"; grep -v warning "$work/launch.err"
-bus=(--profile lan --discovery-server 10.203.0.1 --domain-id 25 --namespace site-a)
-echo; show "[host2] hector run data/missions/patm.textproto --services existing --profile lan --discovery-server 10.203.0.1 --domain-id 25 --namespace site-a | head -4"
-on_host 2 "$bin/hector" run "$src/data/missions/patm.textproto" --services existing --quiet "${bus[@]}" 2>/dev/null | head -4
-echo; show "[host3] hector node list --profile lan --discovery-server 10.203.0.1 --domain-id 25 --namespace site-a"
-on_host 3 "$bin/hector" node list "${bus[@]}" 2>/dev/null
+if [[ -n "${SECURE:-}" ]]; then
+  bus=(--profile secure-lan --domain-id 25 --namespace site-a)
+  echo; show "[host2] hector run data/missions/patm.textproto --services existing ${bus[*]} --identity sec/operator | head -4"
+  on_host 2 "$bin/hector" run "$src/data/missions/patm.textproto" --services existing --quiet "${bus[@]}" \
+    --identity "$work/sec/operator" 2>/dev/null | head -4
+  echo; show "[host3] hector node list ${bus[*]} --identity sec/observer"
+  on_host 3 "$bin/hector" node list "${bus[@]}" --identity "$work/sec/observer" 2>/dev/null
+  echo; show "[host3] hector topic list --profile lan --domain-id 25 --namespace site-a --timeout 3   # no identity"
+  on_host 3 "$bin/hector" topic list --profile lan --domain-id 25 --namespace site-a --timeout 3 2>&1 | grep -v warning
+else
+  bus=(--profile lan --discovery-server 10.203.0.1 --domain-id 25 --namespace site-a)
+  echo; show "[host2] hector run data/missions/patm.textproto --services existing ${bus[*]} | head -4"
+  on_host 2 "$bin/hector" run "$src/data/missions/patm.textproto" --services existing --quiet "${bus[@]}" 2>/dev/null | head -4
+  echo; show "[host3] hector node list ${bus[*]}"
+  on_host 3 "$bin/hector" node list "${bus[@]}" 2>/dev/null
+fi
 echo; show "kill -TERM <launch>"
 kill -TERM "$pid"; wait "$pid"; echo "(launch exit $?)"
 grep -E 'signal|stopped' "$work/launch.err"

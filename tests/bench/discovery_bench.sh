@@ -3,8 +3,9 @@
 # (trim, engine, emissions, orchestrator on each), on network-namespace hosts on a bridge, with
 #   multicast         lan profile, multicast discovery;
 #   discovery-server  multicast dropped, fast-discovery-server on host 1 (--discovery-server);
-#   secure            as discovery-server with the secure-lan profile and `hector security init`
-#                     identities (when this build has `hector security`).
+#   secure            as multicast with the secure-lan profile and `hector security init`
+#                     identities (the shipped fast-discovery-server is unsecured, so a launch
+#                     document does not combine the two).
 # Each mode runs RUNS times (default 3); prints every run and the median. Root only.
 # usage: discovery_bench.sh BIN_DIR SOURCE_DIR [RUNS] [MODES…]
 set -uo pipefail
@@ -21,7 +22,7 @@ trap 'netns_down; rm -rf "$work"' EXIT
 
 run_once() {  # mode → seconds to ready (or "failed")
   local mode="$1" tag="$(( ($$ + RANDOM) % 100000 ))" profile="lan" extra="" h
-  if [[ "$mode" == multicast ]]; then
+  if [[ "$mode" == multicast || "$mode" == secure ]]; then
     netns_up "$tag" 3 || return 1
   else
     netns_up "$tag" 3 --no-multicast || return 1
@@ -30,7 +31,7 @@ run_once() {  # mode → seconds to ready (or "failed")
   if [[ "$mode" == secure ]]; then
     profile="secure-lan"
     "$bin/hector" security init "$work/sec-$tag" --domain-id "$domain" >/dev/null 2>&1 || { echo "no-security"; netns_down; return 0; }
-    extra="$extra security_dir: \"$work/sec-$tag\""
+    extra="security_dir: \"$work/sec-$tag\""
   fi
   {
     echo '# proto-message: hector.doc.Launch'

@@ -86,6 +86,7 @@ TEST(LaunchPlan, EveryViolationNamesFieldValueAndRule) {
   const std::string text = R"(# proto-message: hector.doc.Launch
 header { kind: "launch" name: "bad" version: 1 provenance { source: "assumed" } }
 domain_id: 400
+security_dir: "/etc/hector/sec"
 discovery_server { host: "h2" }
 restart { mode: "sometimes" backoff_initial_s: 5 backoff_max_s: 2 }
 hosts { name: "h1" address: "10.0.0.300" ssh: "h1" command_prefix: ["x"]
@@ -107,6 +108,8 @@ hosts { name: "h2" processes { role: "engine" replicas: 2 instance_names: ["e1"]
            "hosts[1].processes[0].role: value \"rotor\" violates",
            "hosts[2].processes[0].instance_names: value 1 names violates: one instance name per replica",
            "discovery_server.host: value \"h2\" violates: the discovery server's host has an address",
+           "discovery_server.host: value \"h2\" violates: a discovery server is not combined with "
+           "security_dir",
        }) {
     EXPECT_NE(all.find(expected), std::string::npos) << "missing: " << expected << "\nin:\n" << all;
   }

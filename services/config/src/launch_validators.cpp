@@ -117,6 +117,12 @@ void ValidateLaunch(const google::protobuf::Message& message, Checker& c) {
     }
     dc.Check(d.port() <= 65535, "port", std::to_string(d.port()), "a UDP port 1..65535 (0 = 11811)");
     dc.Check(d.id() <= 255, "id", std::to_string(d.id()), "a server id 0..255");
+    // fast-discovery-server runs without DDS Security: secured clients cannot authenticate it
+    // (measured: no process becomes ready, and Fast DDS 2.9 aborts in
+    // SecurityManager::encode_rtps_message).
+    dc.Check(l.security_dir().empty(), "host", Quoted(d.host()),
+             "a discovery server is not combined with security_dir (the shipped "
+             "fast-discovery-server is unsecured): use multicast (secure-lan) discovery");
   }
 }
 
