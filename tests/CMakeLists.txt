@@ -56,6 +56,10 @@ hector_gtest(interface_lock_test unit SOURCES unit/interface_lock_test.cpp LIBS 
 hector_gtest(profiles_test unit SOURCES unit/profiles_test.cpp LIBS hector_dds)
 hector_gtest(config_errors_test unit SOURCES unit/config_errors_test.cpp LIBS hector_config)
 hector_gtest(launch_plan_test unit SOURCES unit/launch_plan_test.cpp LIBS hector_config)
+# Issue 17: the bad-input table (request adapters and the model commands in-process).
+hector_gtest(bad_input_test unit TIMEOUT 240 SOURCES robustness/bad_input_test.cpp
+             LIBS hector_trim_node hector_trim_config hector_engine_node hector_engine_config
+                  hector_emissions_node hector_emissions_config)
 hector_gtest(dependency_rule_test unit SOURCES unit/dependency_rule_test.cpp)
 hector_gtest(cli_validate_test unit SOURCES unit/cli_validate_test.cpp)
 hector_gtest(foca_test unit SOURCES unit/foca_test.cpp LIBS hector_common)

@@ -1,7 +1,10 @@
 #pragma once
 #include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <stdexcept>
+#include <string>
 
 #include "hector/dds/common_flags.hpp"
 
@@ -20,6 +23,23 @@ class Interrupted : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// The check of every number flag: the whole text parses and is finite ("nan", "inf", "",
+/// "1e999" and "12abc" are refused, exit 2). Ranges are the request's own rules (the service's
+/// validators), applied to the request the flags build.
+inline const CLI::Validator& FiniteNumber() {
+  static const CLI::Validator validator(
+      [](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double value = std::strtod(text.c_str(), &end);
+        if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value)) {
+          return "value \"" + text + "\" violates: a finite number";
+        }
+        return {};
+      },
+      "FINITE");
+  return validator;
+}
 
 /// Each command registers its subcommand and sets `run` when selected.
 void AddValidateCommand(CLI::App& app, std::function<int()>& run);

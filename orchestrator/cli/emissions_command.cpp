@@ -10,6 +10,7 @@
 // one common volume scale at which EI NOx at the inlet state equals the target and writes the
 // calibration document (in-process: an authoring step, no service).
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -29,13 +30,15 @@ namespace hector::cli {
 
 namespace {
 
+constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
+
 struct EmissionsArgs {
   std::string combustor;
   std::string calibration;
-  double p3_Pa = 0.0;
-  double t3_K = 0.0;
-  double w3_kg_per_s = 0.0;
-  double fuel_kg_per_s = 0.0;
+  double p3_Pa = kUnset;  // NaN until given (a given value is judged by the request rules)
+  double t3_K = kUnset;
+  double w3_kg_per_s = kUnset;
+  double fuel_kg_per_s = kUnset;
   bool json = false;
   bool in_process = false;
   double timeout_s = 30.0;
@@ -179,12 +182,12 @@ int RunCalibrate(const CalibrateArgs& args) {
 
 void AddInletOptions(CLI::App* cmd, double* p3, double* t3, double* w3, double* wf) {
   cmd->add_option("--p3-Pa", *p3, "combustor inlet total pressure P3, Pa")
-      ->check(CLI::PositiveNumber);
+      ->check(FiniteNumber());
   cmd->add_option("--t3-K", *t3, "combustor inlet total temperature T3, K")
-      ->check(CLI::PositiveNumber);
+      ->check(FiniteNumber());
   cmd->add_option("--w3-kg-per-s", *w3, "liner air flow W3 (after bypass/cooling split), kg/s")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--fuel-kg-per-s", *wf, "fuel flow, kg/s")->check(CLI::PositiveNumber);
+      ->check(FiniteNumber());
+  cmd->add_option("--fuel-kg-per-s", *wf, "fuel flow, kg/s")->check(FiniteNumber());
 }
 
 }  // namespace
@@ -199,7 +202,7 @@ void AddEmissionsCommand(CLI::App& app, const dds::CommonFlags& flags, std::func
                   "calibration document (default: uncalibrated, volume scale 1)");
   AddInletOptions(cmd, &args->p3_Pa, &args->t3_K, &args->w3_kg_per_s, &args->fuel_kg_per_s);
   cmd->add_option("--timeout", args->timeout_s, "reply timeout through the service, s")
-      ->capture_default_str();
+      ->capture_default_str()->check(FiniteNumber());
   cmd->add_flag("--json", args->json, "JSON on stdout");
   cmd->add_flag("--in-process", args->in_process,
                 "run the emissions core here (no DDS participant)");
@@ -237,8 +240,8 @@ void AddEmissionsCommand(CLI::App& app, const dds::CommonFlags& flags, std::func
   cmd->callback([&run, &flags, args, calibrate, combustor] {
     if (calibrate->parsed()) return;
     run = [&flags, args, combustor]() -> int {
-      if (combustor->count() == 0 || args->p3_Pa <= 0.0 || args->t3_K <= 0.0 ||
-          args->w3_kg_per_s <= 0.0 || args->fuel_kg_per_s <= 0.0) {
+      if (combustor->count() == 0 || std::isnan(args->p3_Pa) || std::isnan(args->t3_K) ||
+          std::isnan(args->w3_kg_per_s) || std::isnan(args->fuel_kg_per_s)) {
         std::fprintf(stderr,
                      "hector emissions: needs --combustor, --p3-Pa, --t3-K, "
                      "--w3-kg-per-s and --fuel-kg-per-s\n");

@@ -18,6 +18,7 @@
 #include "hector/common/identity.hpp"
 #include "hector/common/units.hpp"
 #include "hector/dds/model_store.hpp"
+#include "hector/dds/convert.hpp"
 #include "hector/dds/request_client.hpp"
 #include "hector/engine/calibration.hpp"
 #include "hector/engine/engine_loader.hpp"
@@ -111,13 +112,28 @@ nlohmann::ordered_json PointJson(const engine::EngineModel& m, const v1::EngineP
 int Print(const EngineArgs& args, const engine::EngineModel& m, const v1::EngineReply& reply) {
   if (args.json) {
     nlohmann::ordered_json out = {{"points", nlohmann::ordered_json::array()}};
-    for (const auto& p : reply.points()) out["points"].push_back(PointJson(m, p));
+    for (const auto& p : reply.points()) {
+      if (p.status().code() == v1::kOk) {
+        out["points"].push_back(PointJson(m, p));
+      } else {  // a failed point carries its request and its reason, no numbers
+        out["points"].push_back({{"shaft_power_hp", p.shaft_power_W() / kWattsPerHorsepower},
+                                 {"converged", false},
+                                 {"status", std::string(ToString(dds::FromWire(p.status().code())))},
+                                 {"message", p.status().message()}});
+      }
+    }
     std::cout << out.dump(2) << std::endl;
   } else {
     std::printf("%8s %9s %8s %8s %9s %7s %7s %7s %7s %6s %7s %6s %5s %s\n", "P_hp", "Wf_kg/s",
                 "W2_kg/s", "SFC_ug/J", "P3_kPa", "T3_K", "W3", "T4_K", "TOT_K", "OPR", "N1_rpm",
                 "N1_%", "flags", "converged");
     for (const auto& p : reply.points()) {
+      if (p.status().code() != v1::kOk) {  // no numbers for a point that failed: its reason below
+        std::printf("%8.1f %9s %8s %8s %9s %7s %7s %7s %7s %6s %7s %6s %5u %s\n",
+                    p.shaft_power_W() / kWattsPerHorsepower, "-", "-", "-", "-", "-", "-", "-",
+                    "-", "-", "-", "-", p.flags(), "NO");
+        continue;
+      }
       std::printf("%8.1f %9.5f %8.4f %8.2f %9.1f %7.1f %7.4f %7.1f %7.1f %6.3f %7.0f %6.2f %5u %s\n",
                   p.shaft_power_W() / kWattsPerHorsepower, p.fuel_flow_kg_per_s(),
                   p.inlet_flow_kg_per_s(), p.sfc_kg_per_J() * 1e9, p.p3_Pa() / 1e3, p.t3_K(),
@@ -143,7 +159,7 @@ int Print(const EngineArgs& args, const engine::EngineModel& m, const v1::Engine
   }
   for (std::size_t i = 0; i < reply.points().size(); ++i) {
     const auto& s = reply.points()[i].status();
-    if (s.code() != v1::kOk) std::fprintf(stderr, "point %zu: %s\n", i, s.message().c_str());
+    if (s.code() != v1::kOk) std::fprintf(stderr, "hector engine: %s\n", s.message().c_str());
   }
   return reply.status().code() == v1::kOk ? kExitOk : kExitInvalid;
 }
@@ -246,12 +262,12 @@ void AddEngineCommand(CLI::App& app, const dds::CommonFlags& flags, std::functio
   auto* cmd = app.add_subcommand("engine", "turboshaft off-design points (and calibration)");
   cmd->add_option("--engine", args->engine, "engine document");
   cmd->add_option("--power-hp", args->powers_hp, "shaft power per engine, hp (list)")
-      ->delimiter(',');
-  cmd->add_option("--altitude-m", args->altitude_m, "geometric altitude above MSL, m");
-  cmd->add_option("--mach", args->mach, "flight (intake) Mach number");
-  cmd->add_option("--isa-dev-K", args->isa_dev_K, "ISA temperature deviation, K");
+      ->delimiter(',')->check(FiniteNumber());
+  cmd->add_option("--altitude-m", args->altitude_m, "geometric altitude above MSL, m")->check(FiniteNumber());
+  cmd->add_option("--mach", args->mach, "flight (intake) Mach number")->check(FiniteNumber());
+  cmd->add_option("--isa-dev-K", args->isa_dev_K, "ISA temperature deviation, K")->check(FiniteNumber());
   cmd->add_option("--timeout", args->timeout_s, "reply timeout through the service, s")
-      ->capture_default_str();
+      ->capture_default_str()->check(FiniteNumber());
   cmd->add_flag("--json", args->json, "JSON on stdout");
   cmd->add_flag("--in-process", args->in_process, "run the engine core here (no DDS participant)");
   auto cal = std::make_shared<CalibrateArgs>();

@@ -184,20 +184,20 @@ void AddEquilibriumCommand(CLI::App& app, const dds::CommonFlags& flags,
       ->required();
   cmd->add_option("--phi", args->phi, "equivalence ratio (F/O)/(F/O)st by mass")
       ->required()
-      ->check(CLI::PositiveNumber);
+      ->check(FiniteNumber());
   cmd->add_option("--t-in-K", args->t_in_K, "temperature of fuel and air entering, K")
       ->required()
-      ->check(CLI::PositiveNumber);
+      ->check(FiniteNumber());
   auto* t_opt = cmd->add_option("--t-K", args->t_K, "fixed temperature of a tp problem, K")
-                    ->check(CLI::PositiveNumber);
-  cmd->add_option("--p-atm", args->p_atm, "pressure, atm")->required()->check(CLI::PositiveNumber);
+                    ->check(FiniteNumber());
+  cmd->add_option("--p-atm", args->p_atm, "pressure, atm")->required()->check(FiniteNumber());
   cmd->add_option(
       "--species", args->species,
       "comma-separated product species, or \"all\" (default: the 18 of methodology §4.1)");
   cmd->add_option("--thermo", args->thermo,
                   "NASA-9 thermo.inp data (default: the shipped CEA subset, data/thermo)");
   cmd->add_option("--timeout", args->timeout_s, "reply timeout through the service, s")
-      ->capture_default_str();
+      ->capture_default_str()->check(FiniteNumber());
   cmd->add_flag("--json", args->json, "print T_K, X, converged, iterations as JSON on stdout");
   cmd->add_flag("--in-process", args->in_process,
                 "solve in this process with the emissions core (no service, no DDS)");

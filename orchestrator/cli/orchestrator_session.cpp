@@ -122,7 +122,10 @@ ServiceSession OpenServices(const std::string& mode, int replicas, const dds::Co
         // A private orchestrator keeps its job store with the run's logs, not in the user's
         // state directory.
         std::vector<std::string> extra;
-        if (role == "orchestrator") extra = {"--state-dir", std::string(dir) + "/orchestrator-state-" + std::to_string(i)};
+        if (role == "orchestrator") {
+          extra = {"--state-dir", std::string(dir) + "/orchestrator-state-" + std::to_string(i),
+                   "--expect-replicas", std::to_string(std::max(1, replicas))};
+        }
         s.launcher->Start({role, extra});
       }
     }

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -14,6 +15,7 @@
 #include "trim_calibrate.hpp"
 #include "hector/common/identity.hpp"
 #include "hector/dds/model_store.hpp"
+#include "hector/dds/convert.hpp"
 #include "hector/dds/request_client.hpp"
 #include "hector/trim/aircraft_loader.hpp"
 #include "trim_msgsPubSubTypes.h"
@@ -33,7 +35,7 @@ struct TrimArgs {
   std::vector<double> speeds_kt;
   double altitude_m = 0.0;
   double isa_dev_K = 0.0;
-  double gross_kg = 0.0;  // 0 = the aircraft's operating mass
+  std::optional<double> gross_kg;  // unset: the aircraft's operating mass
   double climb_m_per_s = 0.0;
   double turn_deg_per_s = 0.0;
   double height_agl_m = -1.0;  // < 0: out of ground effect
@@ -64,13 +66,28 @@ nlohmann::ordered_json PointJson(const v1::TrimPointResult& p) {
 int Print(const TrimArgs& args, const v1::TrimReply& reply) {
   if (args.json) {
     nlohmann::ordered_json out = {{"points", nlohmann::ordered_json::array()}};
-    for (const auto& p : reply.points()) out["points"].push_back(PointJson(p));
+    for (const auto& p : reply.points()) {
+      if (p.status().code() == v1::kOk) {
+        out["points"].push_back(PointJson(p));
+      } else {  // a failed point carries its request and its reason, no numbers
+        out["points"].push_back({{"airspeed_kt", p.airspeed_m_per_s() / kMetresPerSecondPerKnot},
+                                 {"converged", false},
+                                 {"status", std::string(ToString(dds::FromWire(p.status().code())))},
+                                 {"message", p.status().message()}});
+      }
+    }
     std::cout << out.dump(2) << std::endl;
   } else {
     std::printf("%7s %9s %9s %9s %7s %7s %7s %7s %7s %7s %8s %9s %s\n", "V_kt", "P_tot_kW",
                 "P_mr_kW", "P_eng_hp", "th0", "th1s", "th1c", "th0T", "pitch", "roll", "lambda",
                 "margin_kW", "converged");
     for (const auto& p : reply.points()) {
+      if (p.status().code() != v1::kOk) {  // no numbers for a point that failed: its reason below
+        std::printf("%7.1f %9s %9s %9s %7s %7s %7s %7s %7s %7s %8s %9s %s\n",
+                    p.airspeed_m_per_s() / kMetresPerSecondPerKnot, "-", "-", "-", "-", "-", "-",
+                    "-", "-", "-", "-", "-", "NO");
+        continue;
+      }
       std::printf("%7.1f %9.1f %9.1f %9.1f %7.2f %7.2f %7.2f %7.2f %7.2f %7.2f %8.4f %9.1f %s\n",
                   p.airspeed_m_per_s() / kMetresPerSecondPerKnot, p.total_power_W() / 1e3,
                   p.main_rotor_power_W() / 1e3, p.engine_power_W() / kWattsPerHorsepower,
@@ -100,7 +117,8 @@ int Run(const TrimArgs& args, const dds::CommonFlags& flags) {
   request.inflow(args.inflow == "uniform"  ? v1::kInflowUniform
                  : args.inflow == "skewed" ? v1::kInflowSkewed
                                            : v1::kInflowPetersHe);
-  const double mass = args.gross_kg > 0.0 ? args.gross_kg : loaded.aircraft->operating_mass_kg;
+  // A given mass goes into the request as given: the request's rules judge it (0 < m <= 1e5).
+  const double mass = args.gross_kg ? *args.gross_kg : loaded.aircraft->operating_mass_kg;
   for (double kt : args.speeds_kt) {
     v1::TrimPointRequest p;
     p.airspeed_m_per_s(kt * kMetresPerSecondPerKnot);
@@ -140,19 +158,19 @@ void AddTrimCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<
   auto args = std::make_shared<TrimArgs>();
   auto* cmd = app.add_subcommand("trim", "trim the helicopter at one or more airspeeds");
   cmd->add_option("--aircraft", args->aircraft, "aircraft document");
-  cmd->add_option("--speed-kt", args->speeds_kt, "true airspeeds, kt (list)")->delimiter(',');
-  cmd->add_option("--altitude-m", args->altitude_m, "geometric altitude above MSL, m");
-  cmd->add_option("--isa-dev-K", args->isa_dev_K, "ISA temperature deviation, K");
-  cmd->add_option("--gross-kg", args->gross_kg, "gross mass, kg (default: operating mass)");
-  cmd->add_option("--climb-m-per-s", args->climb_m_per_s, "rate of climb, m/s");
-  cmd->add_option("--turn-deg-per-s", args->turn_deg_per_s, "turn rate, deg/s (right positive)");
+  cmd->add_option("--speed-kt", args->speeds_kt, "true airspeeds, kt (list)")->delimiter(',')->check(FiniteNumber());
+  cmd->add_option("--altitude-m", args->altitude_m, "geometric altitude above MSL, m")->check(FiniteNumber());
+  cmd->add_option("--isa-dev-K", args->isa_dev_K, "ISA temperature deviation, K")->check(FiniteNumber());
+  cmd->add_option("--gross-kg", args->gross_kg, "gross mass, kg (default: operating mass)")->check(FiniteNumber());
+  cmd->add_option("--climb-m-per-s", args->climb_m_per_s, "rate of climb, m/s")->check(FiniteNumber());
+  cmd->add_option("--turn-deg-per-s", args->turn_deg_per_s, "turn rate, deg/s (right positive)")->check(FiniteNumber());
   cmd->add_option("--height-agl-m", args->height_agl_m,
-                  "rotor height above ground for ground effect, m (default: out of ground effect)");
+                  "rotor height above ground for ground effect, m (default: out of ground effect)")->check(FiniteNumber());
   cmd->add_option("--inflow", args->inflow, "uniform | skewed | peters-he")
       ->check(CLI::IsMember({"uniform", "skewed", "peters-he"}))
       ->capture_default_str();
   cmd->add_option("--timeout", args->timeout_s, "reply timeout through the service, s")
-      ->capture_default_str();
+      ->capture_default_str()->check(FiniteNumber());
   cmd->add_flag("--json", args->json, "JSON on stdout");
   cmd->add_flag("--in-process", args->in_process, "run the trim core here (no DDS participant)");
   AddTrimCalibrateCommand(*cmd, run);

@@ -44,6 +44,7 @@ using JobPointWriter = dds::TopicWriter<v2::JobPointEvent, v2::JobPointEventPubS
 
 struct Settings {
   double replica_wait_s = 10.0;
+  int expect_replicas = 1;  // per role: a job waits (up to replica_wait_s) for this many ready
   double request_timeout_s = 30.0;
   std::string state_dir;
   double grace_period_s = 20.0;
@@ -108,9 +109,9 @@ class Executor final : public orchestrator::JobExecutor {
     ports::DdsTrimPort trim(participant_, job.aircraft_ref, job.aircraft->power.engine_count, po);
     ports::DdsEnginePort engine(participant_, job.engine_ref, po);
     ports::DdsEmissionsPort emissions(participant_, job.combustor_refs, po);
-    RequireReplicas({{"trim", [&](Ms w) { return trim.client().WaitForReplicas(1, w); }},
-                     {"engine", [&](Ms w) { return engine.client().WaitForReplicas(1, w); }},
-                     {"emissions", [&](Ms w) { return emissions.client().WaitForReplicas(1, w); }}});
+    RequireReplicas({{"trim", [&](std::size_t n, Ms w) { return trim.client().WaitForReplicas(n, w); }},
+                     {"engine", [&](std::size_t n, Ms w) { return engine.client().WaitForReplicas(n, w); }},
+                     {"emissions", [&](std::size_t n, Ms w) { return emissions.client().WaitForReplicas(n, w); }}});
     auto options = job.options;
     options.cancel = context.cancel;
     v1::MissionProgress p;
@@ -201,11 +202,25 @@ class Executor final : public orchestrator::JobExecutor {
 
   /// Waits up to --replica-wait for a ready replica behind each client; throws naming every
   /// one without.
-  void RequireReplicas(const std::vector<std::pair<std::string, std::function<bool(Ms)>>>& clients) const {
+  using ReplicaWait = std::function<bool(std::size_t, Ms)>;
+  /// At least one ready replica of each client's role (else the job fails with the roles
+  /// missing), then up to --expect-replicas of each within the same wait: a set started with N
+  /// replicas is used whole, not by whichever replica answered its first ping (a job that
+  /// started with fewer goes on, with a warning).
+  void RequireReplicas(const std::vector<std::pair<std::string, ReplicaWait>>& clients) const {
     const Ms wait(static_cast<long>(settings_.replica_wait_s * 1000));
     std::string missing;
     for (const auto& [name, ready] : clients) {
-      if (!ready(wait)) missing += " " + name;
+      if (!ready(1, wait)) missing += " " + name;
+    }
+    if (missing.empty() && settings_.expect_replicas > 1) {
+      const auto n = static_cast<std::size_t>(settings_.expect_replicas);
+      for (const auto& [name, ready] : clients) {
+        if (!ready(n, wait)) {
+          spdlog::warn("fewer than {} ready replicas of {} within {} s: the job goes on with fewer", n,
+                       name, settings_.replica_wait_s);
+        }
+      }
     }
     if (!missing.empty()) {
       throw std::runtime_error("no ready replica of:" + missing + " in namespace '" +
@@ -227,11 +242,11 @@ class Executor final : public orchestrator::JobExecutor {
     std::optional<ports::DdsEmissionsPort> emissions;
     if (study.needs_emissions) emissions.emplace(participant_, study.combustor_refs, po);
     // Power available travels on its own topic pair (hector/v1/engine/rating/*), its own client.
-    std::vector<std::pair<std::string, std::function<bool(Ms)>>> needed = {
-        {"trim", [&](Ms w) { return trim.client().WaitForReplicas(1, w); }},
-        {"engine", [&](Ms w) { return engine.client().WaitForReplicas(1, w); }},
-        {"engine(rating)", [&](Ms w) { return engine.rating_client().WaitForReplicas(1, w); }}};
-    if (emissions) needed.push_back({"emissions", [&](Ms w) { return emissions->client().WaitForReplicas(1, w); }});
+    std::vector<std::pair<std::string, ReplicaWait>> needed = {
+        {"trim", [&](std::size_t n, Ms w) { return trim.client().WaitForReplicas(n, w); }},
+        {"engine", [&](std::size_t n, Ms w) { return engine.client().WaitForReplicas(n, w); }},
+        {"engine(rating)", [&](std::size_t n, Ms w) { return engine.rating_client().WaitForReplicas(n, w); }}};
+    if (emissions) needed.push_back({"emissions", [&](std::size_t n, Ms w) { return emissions->client().WaitForReplicas(n, w); }});
     RequireReplicas(needed);
     const auto begun = std::chrono::steady_clock::now();
     auto on_progress = [&](int done, int total) {
@@ -349,6 +364,11 @@ int Main(int argc, char** argv) {
   spec.add_flags = [settings](CLI::App& app) {
     app.add_option("--replica-wait", settings->replica_wait_s,
                    "seconds to wait for a ready trim, engine and emissions replica")
+        ->capture_default_str();
+    app.add_option("--expect-replicas", settings->expect_replicas,
+                   "ready replicas of each service a job waits for (up to --replica-wait) before it "
+                   "starts; it starts with at least one")
+        ->check(CLI::Range(1, 64))
         ->capture_default_str();
     app.add_option("--request-timeout", settings->request_timeout_s,
                    "seconds per service request, all attempts")

@@ -101,7 +101,7 @@ TEST(EmissionsService, BadPointsAndUnknownModelsAreAnsweredWithAStatus) {
   EXPECT_EQ(r.reply->points()[0].status().code(), v1::kOk);
   EXPECT_TRUE(r.reply->points()[0].converged());
   EXPECT_EQ(r.reply->points()[1].status().code(), v1::kBadRequest);
-  EXPECT_NE(r.reply->points()[1].status().message().find("w3_kg_per_s > 0"), std::string::npos);
+  EXPECT_NE(r.reply->points()[1].status().message().find("points[1].w3_kg_per_s: value -1 violates: 0 < w3_kg_per_s"), std::string::npos);
   EXPECT_EQ(r.reply->points()[2].status().code(), v1::kInfeasible);
   EXPECT_EQ(r.status.code, StatusCode::kBadRequest) << r.status.message;
 

@@ -76,7 +76,7 @@ TEST(TrimService, BadPointsAndUnknownModelsAreAnsweredWithAStatus) {
   EXPECT_EQ(r.reply->points()[0].status().code(), v1::kOk);
   EXPECT_TRUE(r.reply->points()[0].converged());
   EXPECT_EQ(r.reply->points()[1].status().code(), v1::kBadRequest);
-  EXPECT_NE(r.reply->points()[1].status().message().find("gross_mass_kg > 0"), std::string::npos);
+  EXPECT_NE(r.reply->points()[1].status().message().find("points[1].gross_mass_kg: value -5 violates: 0 < gross_mass_kg"), std::string::npos);
   EXPECT_EQ(r.status.code, StatusCode::kBadRequest) << r.status.message;
 
   auto unknown = req;

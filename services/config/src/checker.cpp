@@ -1,16 +1,12 @@
 #include "hector/config/checker.hpp"
 
-#include <charconv>
+#include "hector/common/input_check.hpp"
 
 namespace hector::config {
 
 namespace gp = google::protobuf;
 
-std::string FormatValue(double value) {
-  char buf[64];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof(buf), value);
-  return ec == std::errc() ? std::string(buf, end) : std::to_string(value);
-}
+std::string FormatValue(double value) { return FormatNumber(value); }
 
 Checker::Checker(const std::string& file, const gp::Descriptor* descriptor,
                  const gp::TextFormat::ParseInfoTree* tree, Diagnostics* out, std::string path,

@@ -4,6 +4,7 @@
 #include <exception>
 #include <optional>
 
+#include "hector/common/input_check.hpp"
 #include "hector/dds/convert.hpp"
 
 namespace hector::emissions {
@@ -47,13 +48,40 @@ Status SolveEmissionsBatch(const CombustorModel& model, const v1::EmissionsReque
     const auto& in = request.points()[i];
     auto& out = reply.points()[i];
     const ChainInlet inlet{in.p3_Pa(), in.t3_K(), in.w3_kg_per_s(), in.fuel_flow_kg_per_s()};
+    const std::string at = PointPath(i);
+    InputCheck check(at);
+    if (!inlet.Check(&check)) {
+      const Status bad{StatusCode::kBadRequest, check.Joined()};
+      out.converged(false);
+      out.summary(dds::SummaryToWire(v1::kTerminationFailure, 0, 0.0, 0.0, bad.message));
+      out.status(dds::ToWire(bad));
+      batch.Add(bad);
+      continue;
+    }
     const std::vector<double> warm(in.warm_start().begin(), in.warm_start().end());
     const auto t0 = std::chrono::steady_clock::now();
-    const ChainResult r = chain->Evaluate(inlet, options, warm);
+    ChainResult r = chain->Evaluate(inlet, options, warm);
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     Status status;
+    std::string non_finite;
     if (r.summary.converged()) {
+      non_finite = NonFiniteOutput(at, {{"ei_nox_g_per_kg", r.ei_nox_g_per_kg},
+                                        {"ei_co2_g_per_kg", r.ei_co2_g_per_kg},
+                                        {"ei_h2o_g_per_kg", r.ei_h2o_g_per_kg},
+                                        {"exit_T_K", r.exit_T_K}});
+      if (non_finite.empty() && (r.ei_nox_g_per_kg < 0.0 || r.ei_co2_g_per_kg < 0.0 ||
+                                 r.ei_h2o_g_per_kg < 0.0)) {
+        non_finite = at + ": a negative emission index (EI NOx " + FormatNumber(r.ei_nox_g_per_kg) +
+                     ", CO2 " + FormatNumber(r.ei_co2_g_per_kg) + ", H2O " +
+                     FormatNumber(r.ei_h2o_g_per_kg) + " g/kg) is out of physics (model failure)";
+      }
+    }
+    if (!non_finite.empty()) {
+      r.summary.termination = Termination::kFailure;
+      r.summary.message = non_finite;
+      status = {StatusCode::kFailed, non_finite};
+    } else if (r.summary.converged()) {
       out.ei_nox_g_per_kg(r.ei_nox_g_per_kg);
       out.ei_co2_g_per_kg(r.ei_co2_g_per_kg);
       out.ei_h2o_g_per_kg(r.ei_h2o_g_per_kg);
@@ -75,7 +103,7 @@ Status SolveEmissionsBatch(const CombustorModel& model, const v1::EmissionsReque
                               : r.summary.termination == Termination::kNoConvergence
                                   ? StatusCode::kNoConvergence
                                   : StatusCode::kFailed;
-      status = {code, "point " + std::to_string(i) + ": " + r.summary.message};
+      status = {code, at + ": " + r.summary.message};
     }
     out.converged(r.summary.converged());
     out.iterations(static_cast<std::uint32_t>(r.summary.iterations));

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "hector/common/errors.hpp"
+#include "hector/common/input_check.hpp"
 #include "hector/dds/convert.hpp"
 #include "hector/emissions/equilibrium.hpp"
 #include "hector/emissions/reactants.hpp"
@@ -18,27 +19,19 @@ namespace hector::emissions {
 namespace {
 
 
-// Why a point cannot be posed, or empty.
-std::string PointProblem(const v1::EquilibriumPointRequest& p) {
-  auto finite_positive = [](double v) { return std::isfinite(v) && v > 0.0; };
-  if (p.problem() != v1::kProblemHP && p.problem() != v1::kProblemTP) {
-    return "problem must be kProblemHP or kProblemTP";
+// The input rules of one point, recorded in `check`.
+void CheckPoint(const v1::EquilibriumPointRequest& p, InputCheck* check) {
+  check->Check(p.problem() == v1::kProblemHP || p.problem() == v1::kProblemTP, "problem",
+               std::to_string(static_cast<int>(p.problem())), "kProblemHP or kProblemTP");
+  check->Check(!p.fuel().empty(), "fuel", "\"\"", "names a fuel species of the thermo data");
+  check->PositiveUpTo("phi", p.phi(), 20.0);
+  check->InRange("t_in_K", p.t_in_K(), 200.0, 6000.0);
+  check->PositiveUpTo("p_atm", p.p_atm(), 1000.0);
+  if (p.problem() == v1::kProblemTP) {
+    check->InRange("t_K", p.t_K(), 200.0, 6000.0);
+  } else if (p.problem() == v1::kProblemHP) {
+    check->Check(p.t_K() == 0.0, "t_K", p.t_K(), "t_K = 0 for an HP problem (t_K is a TP input)");
   }
-  if (p.fuel().empty()) return "fuel is empty (name a fuel species of the thermo data)";
-  if (!finite_positive(p.phi())) return "phi = " + std::to_string(p.phi()) + " (must be > 0)";
-  if (!finite_positive(p.t_in_K())) {
-    return "t_in_K = " + std::to_string(p.t_in_K()) + " (must be > 0)";
-  }
-  if (!finite_positive(p.p_atm())) {
-    return "p_atm = " + std::to_string(p.p_atm()) + " (must be > 0)";
-  }
-  if (p.problem() == v1::kProblemTP && !finite_positive(p.t_K())) {
-    return "a TP problem needs t_K > 0 (got " + std::to_string(p.t_K()) + ")";
-  }
-  if (p.problem() == v1::kProblemHP && p.t_K() != 0.0) {
-    return "t_K applies to a TP problem only (an HP point has t_K = 0)";
-  }
-  return {};
 }
 
 }  // namespace
@@ -65,10 +58,13 @@ Status SolveEquilibriumBatch(const ThermoDatabase& db, const v1::EquilibriumRequ
   for (std::size_t i = 0; i < request.points().size(); ++i) {
     const auto& in = request.points()[i];
     auto& out = reply.points()[i];
-    const std::string at = "point " + std::to_string(i) + ": ";
+    const std::string path = PointPath(i);
+    const std::string at = path + ": ";
     Status status;
-    if (auto problem = PointProblem(in); !problem.empty()) {
-      status = {StatusCode::kBadRequest, at + problem};
+    InputCheck check(path);
+    CheckPoint(in, &check);
+    if (!check.ok()) {
+      status = {StatusCode::kBadRequest, check.Joined()};
     } else try {
       std::vector<std::string> species(in.species().begin(), in.species().end());
       if (species.empty()) species = DefaultProducts18();
@@ -112,6 +108,17 @@ Status SolveEquilibriumBatch(const ThermoDatabase& db, const v1::EquilibriumRequ
       out.species().assign(solver->species().begin(), solver->species().end());
       const auto x = st.MoleFractions();
       out.X().assign(x.begin(), x.end());
+      const std::string non_finite =
+          summary.converged() ? NonFiniteOutput(path, {{"T_K", st.temperature_K}, {"far", fa.far}})
+                              : "";
+      bool x_finite = true;
+      for (double v : x) x_finite = x_finite && std::isfinite(v) && v >= 0.0;
+      if (summary.converged() && (!non_finite.empty() || !x_finite)) {
+        summary.termination = Termination::kFailure;
+        summary.message =
+            non_finite.empty() ? path + ".X: a mole fraction is negative or not finite (model failure)"
+                               : non_finite;
+      }
       out.converged(summary.converged());
       out.iterations(static_cast<std::uint32_t>(summary.iterations));
       out.summary(dds::SummaryToWire(
@@ -125,7 +132,7 @@ Status SolveEquilibriumBatch(const ThermoDatabase& db, const v1::EquilibriumRequ
       } else {
         status = {summary.termination == Termination::kNoConvergence ? StatusCode::kNoConvergence
                                                                       : StatusCode::kFailed,
-                  at + summary.message};
+                  summary.message.rfind(path, 0) == 0 ? summary.message : at + summary.message};
       }
     } catch (const ConfigError& e) {
       status = {StatusCode::kBadRequest, at + e.what()};

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "hector/common/errors.hpp"
+#include "hector/common/input_check.hpp"
 #include "hector/dds/convert.hpp"
 #include "hector/engine/off_design.hpp"
 
@@ -52,15 +53,38 @@ void FillPoint(const EngineModel& engine, const EngineResult& r, double wall_s,
   out.warm_start().assign(r.unknowns.begin(), r.unknowns.end());
 }
 
-/// The ambient checks both batches apply ("" when valid).
-std::string AmbientProblem(double altitude_m, double mach, double isa_dev_K) {
-  if (!std::isfinite(altitude_m) || altitude_m < -500.0 || altitude_m > 11000.0) {
-    return "altitude_m must be in [-500, 11000] m";
-  }
-  if (!std::isfinite(mach) || mach < 0.0 || mach > 0.6) return "mach must be in [0, 0.6]";
-  if (!std::isfinite(isa_dev_K) || std::abs(isa_dev_K) > 60.0) return "isa_dev_K must be in [-60, 60] K";
-  return "";
+/// The ambient rules both batches apply, recorded in `check`.
+void CheckAmbient(double altitude_m, double mach, double isa_dev_K, InputCheck* check) {
+  check->InRange("altitude_m", altitude_m, -500.0, 11000.0);
+  check->InRange("mach", mach, 0.0, 0.6);
+  check->InRange("isa_dev_K", isa_dev_K, -60.0, 60.0);
 }
+
+/// The engine result's outputs that must be finite for a converged point.
+std::string NonFiniteEngineOutput(const std::string& at, const EngineResult& r) {
+  const auto& s = r.state;
+  return NonFiniteOutput(at, {{"shaft_power_W", s.shaft_power_W},
+                              {"fuel_flow_kg_per_s", s.fuel_flow_kg_per_s},
+                              {"inlet_flow_kg_per_s", s.w2_kg_per_s},
+                              {"sfc_kg_per_J", r.sfc_kg_per_J},
+                              {"p3_Pa", s.pt3_Pa},
+                              {"t3_K", s.tt3_K},
+                              {"w3_kg_per_s", s.w_liner_kg_per_s},
+                              {"t4_K", s.tt4_K},
+                              {"tot_K", s.tt45_K},
+                              {"n1_rpm", s.n1_rpm}});
+}
+
+/// A warm start is empty (cold) or has one value per unknown of this engine.
+void CheckWarmStart(std::size_t size, const EngineModel& engine, InputCheck* check) {
+  const auto n = static_cast<std::size_t>(engine.unknown_count());
+  check->Check(size == 0 || size == n, "warm_start", std::to_string(size) + " values",
+               "empty (cold start) or the " + std::to_string(n) +
+                   " unknowns of this engine (a previous result's warm_start)");
+}
+
+/// The largest shaft power a point may ask of one engine (100 MW: above any turboshaft).
+constexpr double kMaxShaftPower_W = 1.0e8;
 
 /// The solver options a request carries (its caps; 0 = the core's default) and one answer slot
 /// per point; invalid options answer every point kBadRequest.
@@ -86,20 +110,15 @@ Status SolveRatingBatch(const EngineModel& engine, const v1::EngineRatingRequest
   for (std::size_t i = 0; i < request.points().size(); ++i) {
     const auto& in = request.points()[i];
     auto& out = reply.points()[i];
-    const std::string where = "point " + std::to_string(i) + ": ";
+    const std::string at = PointPath(i);
+    const std::string where = at + ": ";
     Status status;
     const auto limits = LimitsForRating(engine, in.rating(), &why);
-    if (const auto problem = AmbientProblem(in.altitude_m(), in.mach(), in.isa_dev_K());
-        !problem.empty()) {
-      status = {StatusCode::kBadRequest, where + problem};
-    } else if (!limits) {
-      status = {StatusCode::kBadRequest, where + "rating: " + why};
-    } else if (!in.warm_start().empty() &&
-               in.warm_start().size() != static_cast<std::size_t>(engine.unknown_count())) {
-      status = {StatusCode::kBadRequest,
-                where + "warm_start has " + std::to_string(in.warm_start().size()) +
-                    " values, this engine has " + std::to_string(engine.unknown_count()) + " unknowns"};
-    }
+    InputCheck check(at);
+    CheckAmbient(in.altitude_m(), in.mach(), in.isa_dev_K(), &check);
+    if (!limits) check.Check(false, "rating", "\"" + in.rating() + "\"", why);
+    CheckWarmStart(in.warm_start().size(), engine, &check);
+    if (!check.ok()) status = {StatusCode::kBadRequest, check.Joined()};
     if (status.ok()) {
       const auto t0 = std::chrono::steady_clock::now();
       PowerAvailable pa;
@@ -119,7 +138,15 @@ Status SolveRatingBatch(const EngineModel& engine, const v1::EngineRatingRequest
       out.shaft_power_W(pa.shaft_power_W);
       out.limiting(pa.limiting);
       FillPoint(engine, pa.point, wall, out.point());
-      if (!pa.converged()) {
+      std::string non_finite = pa.converged() ? NonFiniteEngineOutput(at, pa.point) : "";
+      if (non_finite.empty() && pa.converged() && !std::isfinite(pa.shaft_power_W)) {
+        non_finite = at + ".shaft_power_W = " + FormatNumber(pa.shaft_power_W) +
+                     " is not finite (model failure)";
+      }
+      if (!non_finite.empty()) {
+        out.point().converged(false);
+        status = {StatusCode::kFailed, non_finite};
+      } else if (!pa.converged()) {
         status = {pa.summary.status == Summary::Status::kNoConvergence ? StatusCode::kNoConvergence
                                                                        : StatusCode::kFailed,
                   where + in.rating() + " power available: " + pa.summary.message};
@@ -136,22 +163,17 @@ Status SolveEngineBatch(const EngineModel& engine, const v1::EngineRequest& requ
   Options options;
   if (auto bad = PrepareBatch(request, reply, &options)) return *bad;
   BatchStatus batch("not solved");
-  const auto n_unknowns = static_cast<std::size_t>(engine.unknown_count());
   for (std::size_t i = 0; i < request.points().size(); ++i) {
     const auto& in = request.points()[i];
     auto& out = reply.points()[i];
     Status status;
-    const std::string where = "point " + std::to_string(i) + ": ";
-    if (!std::isfinite(in.shaft_power_W()) || !(in.shaft_power_W() > 0.0)) {
-      status = {StatusCode::kBadRequest, where + "shaft_power_W must be finite and > 0"};
-    } else if (const auto problem = AmbientProblem(in.altitude_m(), in.mach(), in.isa_dev_K());
-               !problem.empty()) {
-      status = {StatusCode::kBadRequest, where + problem};
-    } else if (!in.warm_start().empty() && in.warm_start().size() != n_unknowns) {
-      status = {StatusCode::kBadRequest,
-                where + "warm_start has " + std::to_string(in.warm_start().size()) +
-                    " values, this engine has " + std::to_string(n_unknowns) + " unknowns"};
-    }
+    const std::string at = PointPath(i);
+    const std::string where = at + ": ";
+    InputCheck check(at);
+    check.PositiveUpTo("shaft_power_W", in.shaft_power_W(), kMaxShaftPower_W);
+    CheckAmbient(in.altitude_m(), in.mach(), in.isa_dev_K(), &check);
+    CheckWarmStart(in.warm_start().size(), engine, &check);
+    if (!check.ok()) status = {StatusCode::kBadRequest, check.Joined()};
     out.shaft_power_W(in.shaft_power_W());
     if (status.ok()) {
       std::optional<std::vector<double>> warm;
@@ -170,7 +192,11 @@ Status SolveEngineBatch(const EngineModel& engine, const v1::EngineRequest& requ
       const double wall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       FillPoint(engine, r, wall, out);
-      if (!r.converged()) {
+      const std::string non_finite = r.converged() ? NonFiniteEngineOutput(at, r) : "";
+      if (!non_finite.empty()) {
+        out.converged(false);
+        status = {StatusCode::kFailed, non_finite};
+      } else if (!r.converged()) {
         status = {r.summary.status == Summary::Status::kNoConvergence ? StatusCode::kNoConvergence
                                                                       : StatusCode::kFailed,
                   where + r.summary.message};

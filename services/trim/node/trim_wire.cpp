@@ -59,15 +59,18 @@ Status SolveTrimBatch(const AircraftModel& aircraft, const v1::TrimRequest& requ
                     in.height_agl_m()};
     FlightCondition condition;
     Status status;
-    if (!MakeFlightCondition(point, &condition, &why)) {
-      status = {StatusCode::kBadRequest, "point " + std::to_string(i) + ": " + why};
+    const std::string at = PointPath(i);
+    InputCheck check(at);
+    if (!ValidateTrimPoint(point, &check) || !MakeFlightCondition(point, &condition, &why)) {
+      status = {StatusCode::kBadRequest, check.ok() ? at + ": " + why : check.Joined()};
     } else {
       std::optional<Controls> warm;
       if (!in.warm_start().empty()) {
         if (in.warm_start().size() != 6) {
           status = {StatusCode::kBadRequest,
-                    "point " + std::to_string(i) + ": warm_start has " +
-                        std::to_string(in.warm_start().size()) + " values, the trim needs 6"};
+                    FormatRuleViolation(at + ".warm_start",
+                                        std::to_string(in.warm_start().size()) + " values",
+                                        "empty (cold start) or the 6 controls of a trim result")};
         } else {
           std::array<double, 6> x{};
           for (std::size_t k = 0; k < 6; ++k) x[k] = in.warm_start()[k];
@@ -104,10 +107,21 @@ Status SolveTrimBatch(const AircraftModel& aircraft, const v1::TrimRequest& requ
         }
         auto x = c.AsArray();
         out.warm_start().assign(x.begin(), x.end());
-        if (!r.converged()) {
+        // Nothing non-finite leaves the model: such a point failed, whatever the solver said.
+        const std::string non_finite = NonFiniteOutput(
+            at, {{"total_power_W", r.power.total_W},     {"main_rotor_power_W", r.power.main_rotor_W},
+                 {"tail_rotor_power_W", r.power.tail_rotor_W}, {"engine_power_W", r.power.per_engine_W},
+                 {"power_margin_W", r.power.margin_W},  {"theta0_rad", c.theta0_rad},
+                 {"theta1s_rad", c.theta1s_rad},        {"theta1c_rad", c.theta1c_rad},
+                 {"theta0_tail_rad", c.theta0_tail_rad}, {"pitch_rad", c.pitch_rad},
+                 {"roll_rad", c.roll_rad},              {"inflow_ratio", r.evaluation.inflow_ratio}});
+        if (!non_finite.empty()) {
+          out.converged(false);
+          status = {StatusCode::kFailed, non_finite};
+        } else if (!r.converged()) {
           status = {r.summary.status == Summary::Status::kNoConvergence ? StatusCode::kNoConvergence
                                                                         : StatusCode::kFailed,
-                    "point " + std::to_string(i) + ": " + r.summary.message +
+                    at + ": " + r.summary.message +
                         (r.reasons.empty() ? "" : " (" + OneLine(r.reasons) + ")")};
         }
       }

@@ -88,19 +88,19 @@ bool CombustorGeometry::IsValid(std::string* why) const {
   return true;
 }
 
+bool ChainInlet::Check(InputCheck* check) const {
+  // A combustor inlet of a gas turbine: 0.1 bar (idle at altitude) to 100 bar.
+  check->InRange("p3_Pa", p3_Pa, 1.0e4, 1.0e7);
+  check->InRange("t3_K", t3_K, 200.0, 1200.0);
+  check->PositiveUpTo("w3_kg_per_s", w3_kg_per_s, 1000.0);
+  check->PositiveUpTo("fuel_flow_kg_per_s", fuel_kg_per_s, 100.0);
+  return check->ok();
+}
+
 bool ChainInlet::IsValid(std::string* why) const {
-  if (!(p3_Pa > 0.0) || !std::isfinite(p3_Pa))
-    return Fail(why, "p3_Pa > 0 (got " + Num(p3_Pa) + ")");
-  if (!(t3_K >= 200.0 && t3_K <= 1200.0)) {
-    return Fail(why, "200 <= t3_K <= 1200 (got " + Num(t3_K) + ")");
-  }
-  if (!(w3_kg_per_s > 0.0) || !std::isfinite(w3_kg_per_s)) {
-    return Fail(why, "w3_kg_per_s > 0 (got " + Num(w3_kg_per_s) + ")");
-  }
-  if (!(fuel_kg_per_s > 0.0) || !std::isfinite(fuel_kg_per_s)) {
-    return Fail(why, "fuel_kg_per_s > 0 (got " + Num(fuel_kg_per_s) + ")");
-  }
-  return true;
+  InputCheck check;
+  if (Check(&check)) return true;
+  return Fail(why, check.Joined());
 }
 
 bool ChainOptions::IsValid(std::string* why) const {

@@ -6,21 +6,29 @@
 
 namespace hector::trim {
 
-bool MakeFlightCondition(const TrimPoint& p, FlightCondition* c, std::string* why) {
-  auto fail = [&](const std::string& m) {
-    if (why != nullptr) *why = m;
-    return false;
-  };
-  for (double v : {p.airspeed_m_per_s, p.altitude_m, p.isa_dev_K, p.gross_mass_kg,
-                   p.climb_rate_m_per_s, p.turn_rate_rad_per_s, p.height_agl_m}) {
-    if (!std::isfinite(v)) return fail("every input must be finite");
+bool ValidateTrimPoint(const TrimPoint& p, InputCheck* check) {
+  InputCheck& c = *check;
+  c.InRange("airspeed_m_per_s", p.airspeed_m_per_s, 0.0, kMaxTrimAirspeed_m_per_s);
+  c.InRange("altitude_m", p.altitude_m, -500.0, 20000.0);
+  c.InRange("isa_dev_K", p.isa_dev_K, -60.0, 60.0);
+  c.PositiveUpTo("gross_mass_kg", p.gross_mass_kg, 100000.0);
+  c.InRange("turn_rate_rad_per_s", p.turn_rate_rad_per_s, -1.0, 1.0);
+  c.Check(std::isfinite(p.height_agl_m) && p.height_agl_m <= 10000.0, "height_agl_m",
+          p.height_agl_m, "height_agl_m <= 10000 (< 0: out of ground effect)");
+  if (c.Finite("climb_rate_m_per_s", p.climb_rate_m_per_s) && std::isfinite(p.airspeed_m_per_s)) {
+    c.Check(std::abs(p.climb_rate_m_per_s) <= p.airspeed_m_per_s + 1e-12 ||
+                (p.airspeed_m_per_s == 0.0 && p.climb_rate_m_per_s == 0.0),
+            "climb_rate_m_per_s", p.climb_rate_m_per_s,
+            "|climb_rate_m_per_s| <= airspeed_m_per_s (airspeed is along the flight path)");
   }
-  if (p.gross_mass_kg <= 0.0) return fail("gross_mass_kg > 0");
-  if (p.airspeed_m_per_s < 0.0) return fail("airspeed_m_per_s >= 0");
-  if (p.altitude_m < -500.0 || p.altitude_m > 20000.0) return fail("-500 <= altitude_m <= 20000");
-  if (std::abs(p.climb_rate_m_per_s) > p.airspeed_m_per_s + 1e-12 &&
-      !(p.airspeed_m_per_s == 0.0 && p.climb_rate_m_per_s == 0.0)) {
-    return fail("|climb_rate_m_per_s| <= airspeed_m_per_s (airspeed is along the flight path)");
+  return c.ok();
+}
+
+bool MakeFlightCondition(const TrimPoint& p, FlightCondition* c, std::string* why) {
+  InputCheck check;
+  if (!ValidateTrimPoint(p, &check)) {
+    if (why != nullptr) *why = check.Joined();
+    return false;
   }
   const auto ambient = isa::AtGeometric(p.altitude_m, p.isa_dev_K);
   FlightCondition out;

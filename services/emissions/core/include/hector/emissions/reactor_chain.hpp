@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "hector/common/input_check.hpp"
 #include "hector/emissions/equilibrium.hpp"
 #include "hector/emissions/nasa9.hpp"
 #include "hector/emissions/nox_kinetics.hpp"
@@ -66,6 +67,9 @@ struct ChainInlet {
   double t3_K = 0.0;
   double w3_kg_per_s = 0.0;  // liner air
   double fuel_kg_per_s = 0.0;
+  /// The inlet's input rules (finite, in the chain's range), recorded in `check` with the wire
+  /// field names (p3_Pa, t3_K, w3_kg_per_s, fuel_flow_kg_per_s).
+  bool Check(InputCheck* check) const;
   bool IsValid(std::string* why = nullptr) const;
 };
 

@@ -3,6 +3,7 @@
 // FlightCondition — the single place where ambient state and flight-path angle are derived.
 #include <string>
 
+#include "hector/common/input_check.hpp"
 #include "hector/trim/trim.hpp"
 
 namespace hector::trim {
@@ -17,6 +18,15 @@ struct TrimPoint {
   double turn_rate_rad_per_s = 0.0; // positive = right turn
   double height_agl_m = -1.0;       // skid height for ground effect; < 0 = out of ground effect
 };
+
+/// The fastest true airspeed a trim request may ask for, m/s (~290 kt: the advancing tip of any
+/// rotor the validators accept is supersonic well before).
+inline constexpr double kMaxTrimAirspeed_m_per_s = 150.0;
+
+/// The input rules of a trim point (finite, in range; the rule in each message), recorded in
+/// `check` as "<field>: value <v> violates: <rule>". The service, `--in-process` and the CLI
+/// flags all apply these.
+bool ValidateTrimPoint(const TrimPoint& point, InputCheck* check);
 
 /// ISA + dISA at the geometric altitude (services/common isa), flight-path angle
 /// asin(climb rate / airspeed). Returns false with `why` when the point is not a valid state
