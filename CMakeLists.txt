@@ -12,6 +12,14 @@ option(HECTOR_WERROR "Treat warnings as errors on project targets" OFF)
 option(HECTOR_BUILD_TESTS "Build the test suite" ON)
 option(HECTOR_BUILD_BENCHMARKS "Build the benchmarks" OFF)
 option(HECTOR_CCACHE "Compile through ccache when it is installed" ON)
+# Fault injection for tests (issue 17 item 3): the services' --test-crash-after flag (SIGKILL
+# itself mid-run, for failover tests) exists only in a build with this ON — the dev/ci/asan/tsan
+# presets, which run the tests. The default, the release preset and `make package` leave it out,
+# so production binaries carry no self-kill flag.
+option(HECTOR_TEST_HOOKS "Compile the services' test-only fault-injection flags" OFF)
+if(HECTOR_TEST_HOOKS)
+  add_compile_definitions(HECTOR_TEST_HOOKS=1)
+endif()
 
 # ccache (Debian package, installed by deploy/install-deps.sh): a rebuild of unchanged sources, in
 # this tree or another clone or worktree under the same parent (base_dir), is a cache hit.

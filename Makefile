@@ -17,8 +17,10 @@ test: build
 	./tests/support/clean_shm.sh
 	cd $(BUILD_DIR) && ctest --no-tests=error --output-on-failure -j2 -L 'unit|integration|validation' $(CTEST_ARGS)
 
-package: build
-	cmake --build $(BUILD_DIR) --target package
+# The .deb is built from the release preset: no tests, no fault-injection flags (HECTOR_TEST_HOOKS).
+package: deps
+	cmake --preset release
+	cmake --build --preset release --target package
 
 demo: build
 	./deploy/demo.sh $(BUILD_DIR)

@@ -3,7 +3,8 @@
      User profiles (deploy/profiles/*.xml) change participant and transport settings only. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
-    <!-- request/reply topics: RELIABLE, VOLATILE, KEEP_LAST 256, max_blocking_time 100 ms -->
+    <!-- request/reply topics: RELIABLE, VOLATILE, KEEP_LAST 256, max_blocking_time 100 ms,
+         writer heartbeat 100 ms -->
     <data_writer profile_name="hector.rpc.writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos>
@@ -15,6 +16,11 @@
           <max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time>
         </reliability>
       </qos>
+      <!-- A lost request or reply sample is repaired after ~100 ms (the 3 s default heartbeat
+           would stall a sequential mission for seconds, issue 17). -->
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="hector.rpc.reader">

@@ -197,6 +197,9 @@ TEST(Profiles, BuiltinTopicQos) {
   EXPECT_EQ(w.qos.m_reliability.kind, fdds::RELIABLE_RELIABILITY_QOS);
   EXPECT_EQ(w.qos.m_durability.kind, fdds::VOLATILE_DURABILITY_QOS);
   EXPECT_LE(w.qos.m_reliability.max_blocking_time.to_ns(), 100000000);
+  // Issue 17: a lost request or reply is repaired within ~100 ms (the 3 s default heartbeat
+  // stalled a sequential mission for seconds after one lost sample).
+  EXPECT_EQ(w.times.heartbeatPeriod.to_ns(), 100000000);
 
   eprosima::fastrtps::SubscriberAttributes r;
   ASSERT_EQ(XMLProfileManager::fillSubscriberAttributes(dds::kStatusReaderProfile, r),

@@ -61,12 +61,15 @@ int RunService(int argc, char** argv, const ServiceSpec& spec) {
   AddCommonFlags(app, flags);
   app.add_option("--instance-name", instance_name,
                  "instance id (default <role>-<host>-<pid>-<start>)");
-  long long test_crash_after = -1;
   if (spec.add_flags) spec.add_flags(app);
+#ifdef HECTOR_TEST_HOOKS
+  long long test_crash_after = -1;
   if (app.get_option_no_throw("--test-crash-after") == nullptr) {  // a service may define its own
     app.add_option("--test-crash-after", test_crash_after,
-                   "test only: SIGKILL this process when a request arrives after N points served");
+                   "test build only: SIGKILL this process when a request arrives after N points "
+                   "served");
   }
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -99,7 +102,9 @@ int RunService(int argc, char** argv, const ServiceSpec& spec) {
     Participant participant(ToParticipantOptions(flags, spec.role, instance_id));
     WorkQueue queue;
     auto servers = spec.make_servers(participant, queue, instance_id);
+#ifdef HECTOR_TEST_HOOKS
     for (auto& s : servers) s->SetTestCrashAfter(test_crash_after);
+#endif
     {
       NodeStatusPublisher status(participant, [&] {
         NodeStatusPublisher::Load load;

@@ -85,14 +85,19 @@ class RequestClient {
   }
 
   ~RequestClient() {
+    // Detach every pending request under the lock, then complete it: a reply arriving while the
+    // channel is still up finds nothing pending (a duplicate), so no promise is set twice.
+    std::map<std::uint64_t, Pending> detached;
     {
       std::lock_guard lock(mutex_);
       stop_ = true;
+      wake_ = true;
+      detached.swap(pending_);
+      queue_.clear();
     }
     cv_.notify_all();
     thread_.join();
-    std::lock_guard lock(mutex_);
-    for (auto& [id, p] : pending_) {
+    for (auto& [id, p] : detached) {
       Complete(p, {StatusCode::kFailed, "client stopped before request " + std::to_string(id) +
                                             " was answered"});
     }
@@ -105,24 +110,30 @@ class RequestClient {
   /// `target` pins it to that replica (every attempt goes there; it waits for that replica to be
   /// ready, up to the timeout): commands about state one replica holds, e.g. a job.
   std::future<Result> Submit(Request request, std::string target = {}) {
-    std::lock_guard lock(mutex_);
-    auto id = ++next_id_;
-    auto& p = pending_[id];
-    p.id = id;
-    p.pinned = std::move(target);
-    p.request = std::move(request);
-    p.submitted = Clock::now();
-    p.deadline = p.submitted + options_.timeout;
-    p.not_before = p.submitted;
-    auto f = p.promise.get_future();
-    if (queue_.empty() && in_flight_ < options_.window) {
-      // Window open and nobody waiting ahead: send from the caller's thread (one thread wake-up
-      // less per request than going through the dispatcher).
-      if (SendLocked(id, p.submitted) != SendOutcome::kSent) cv_.notify_all();  // requeued
-      return f;
+    std::vector<Outgoing> out;
+    std::future<Result> f;
+    {
+      std::lock_guard lock(mutex_);
+      auto id = ++next_id_;
+      auto& p = pending_[id];
+      p.id = id;
+      p.pinned = std::move(target);
+      p.request = std::move(request);
+      p.submitted = Clock::now();
+      p.deadline = p.submitted + options_.timeout;
+      p.not_before = p.submitted;
+      f = p.promise.get_future();
+      if (queue_.empty() && in_flight_ < options_.window) {
+        // Window open and nobody waiting ahead: send from the caller's thread (one thread
+        // wake-up less per request than going through the dispatcher).
+        SendLocked(id, p.submitted, &out);
+      } else {
+        queue_.push_back(id);
+      }
+      Wake();  // the dispatcher re-plans: a queued request, or a new attempt deadline
     }
-    queue_.push_back(id);
     cv_.notify_all();
+    WriteAll(out);
     return f;
   }
 
@@ -193,6 +204,42 @@ class RequestClient {
     std::size_t in_flight = 0;
   };
 
+  /// A request or ping to write once the lock is released (DDS writes never hold mutex_: a
+  /// blocking write would stall the reply listener, which needs the lock).
+  struct Outgoing {
+    std::uint64_t id = 0;
+    std::uint32_t attempts = 0;  // the attempt this write is (0 for a ping)
+    std::string target;
+    Request request;
+  };
+
+  /// Sets the dispatcher's wake-up flag (under mutex_; the caller notifies cv_).
+  void Wake() { wake_ = true; }
+
+  /// Writes `out` outside the lock; a failed write puts its request back in the queue.
+  void WriteAll(std::vector<Outgoing>& out) {
+    for (auto& o : out) {
+      if (channel_.Write(o.request)) continue;
+      std::lock_guard lock(mutex_);
+      ++counters_.write_failures;
+      if (o.attempts == 0) continue;  // a ping: the next refresh pings again
+      auto it = pending_.find(o.id);
+      if (it == pending_.end()) continue;
+      auto& p = it->second;
+      if (!p.in_flight || p.target != o.target || p.attempts != o.attempts) continue;
+      ReleaseTarget(p);
+      --p.attempts;
+      --counters_.sent;
+      --counters_.sent_per_replica[o.target];
+      if (!p.tried.empty()) p.tried.pop_back();
+      p.not_before = Clock::now() + options_.backoff;
+      queue_.push_back(o.id);
+      Wake();
+      cv_.notify_all();
+    }
+    out.clear();
+  }
+
   std::size_t ReadyCountLocked() const {
     std::size_t n = 0;
     for (const auto& [id, r] : replicas_state_) n += r.ready ? 1 : 0;
@@ -241,6 +288,7 @@ class RequestClient {
     p.not_before = now + backoff;
     ++counters_.resent;
     queue_.push_front(id);
+    Wake();
   }
 
   void OnReply(Reply&& reply) {
@@ -256,6 +304,7 @@ class RequestClient {
           r.ready = true;
           ready_cv_.notify_all();
         }
+        Wake();
         cv_.notify_all();
         return;
       }
@@ -284,6 +333,7 @@ class RequestClient {
         Retry(id, p, h.server_instance() + " answered " + std::string(ToString(status.code)),
               Clock::now());
       }
+      Wake();
       cv_.notify_all();
       return;
     }
@@ -294,6 +344,7 @@ class RequestClient {
     std::string server = h.server_instance();
     Complete(p, status, std::move(reply), server);
     pending_.erase(it);
+    Wake();  // the window has room again
     cv_.notify_all();
   }
 
@@ -342,7 +393,7 @@ class RequestClient {
     return best;
   }
 
-  void RefreshReplicasLocked(Clock::time_point now) {
+  void RefreshReplicasLocked(Clock::time_point now, std::vector<Outgoing>* out) {
     auto live = replicas_.Poll();
     std::set<std::string> live_set(live.begin(), live.end());
     for (const auto& name : live) {
@@ -374,10 +425,12 @@ class RequestClient {
       if (r.ping_id == 0 || now - r.ping_sent >= options_.ping_interval) {
         r.ping_id = kPingIdBit | ++next_ping_;
         r.ping_sent = now;
-        Request ping;
-        ping = MakeRequest(ping, r.ping_id, 0, name, now + options_.ping_interval, now);
+        Outgoing o;
+        o.id = r.ping_id;
+        o.target = name;
+        o.request = MakeRequest(Request{}, r.ping_id, 0, name, now + options_.ping_interval, now);
         ++counters_.pings;
-        if (!channel_.Write(ping)) ++counters_.write_failures;
+        out->push_back(std::move(o));
       }
     }
   }
@@ -385,7 +438,7 @@ class RequestClient {
   enum class SendOutcome { kSent, kRequeued, kNoReplica, kGone };
 
   /// Sends (or requeues) request `id`, popped from the queue by the caller.
-  SendOutcome SendLocked(std::uint64_t id, Clock::time_point now) {
+  SendOutcome SendLocked(std::uint64_t id, Clock::time_point now, std::vector<Outgoing>* out) {
     auto it = pending_.find(id);
     if (it == pending_.end()) return SendOutcome::kGone;
     auto& p = it->second;
@@ -400,15 +453,14 @@ class RequestClient {
     p.target = *target;
     p.tried.push_back(*target);
     p.attempt_deadline = std::min(p.deadline, now + options_.attempt_timeout);
-    auto r = MakeRequest(p.request, id, p.attempts - 1, *target, p.deadline, now);
-    if (!channel_.Write(r)) {
-      ++counters_.write_failures;
-      p.attempts--;
-      p.tried.pop_back();
-      p.not_before = now + options_.backoff;
-      queue_.push_back(id);
-      return SendOutcome::kRequeued;
-    }
+    // The attempt's own deadline travels in the request: a replica that gets to it later (after
+    // the client has resent it elsewhere) answers kTimeout instead of computing it twice.
+    Outgoing o;
+    o.id = id;
+    o.attempts = p.attempts;
+    o.target = *target;
+    o.request = MakeRequest(p.request, id, p.attempts - 1, *target, p.attempt_deadline, now);
+    out->push_back(std::move(o));
     p.in_flight = true;
     ++in_flight_;
     ++replicas_state_[*target].in_flight;
@@ -417,13 +469,18 @@ class RequestClient {
     return SendOutcome::kSent;
   }
 
+  /// The dispatcher: expires attempts and requests, resends, pings new replicas and fills the
+  /// window; it sleeps until the next deadline, back-off or replica refresh, or until woken (a
+  /// submit, a reply, a failed write).
   void Run() {
-    std::unique_lock lock(mutex_);
+    std::vector<Outgoing> out;
     auto last_refresh = Clock::time_point{};
+    std::unique_lock lock(mutex_);
     while (!stop_) {
+      wake_ = false;
       auto now = Clock::now();
-      if (now - last_refresh >= std::chrono::milliseconds(10)) {
-        RefreshReplicasLocked(now);
+      if (now - last_refresh >= RefreshPeriodLocked()) {
+        RefreshReplicasLocked(now, &out);
         last_refresh = now;
       }
       // Expired attempts and requests.
@@ -457,10 +514,45 @@ class RequestClient {
         auto id = queue_.front();
         queue_.pop_front();
         ++scanned;
-        if (SendLocked(id, now) == SendOutcome::kNoReplica) break;
+        if (SendLocked(id, now, &out) == SendOutcome::kNoReplica) break;
       }
-      cv_.wait_for(lock, std::chrono::milliseconds(2));
+      if (!out.empty()) {
+        lock.unlock();
+        WriteAll(out);
+        lock.lock();
+        if (wake_) continue;  // a failed write requeued a request, or a reply came meanwhile
+      }
+      const auto next = NextWakeLocked(last_refresh, now);
+      cv_.wait_until(lock, next, [this] { return stop_ || wake_; });
     }
+  }
+
+  /// How often the live replica set is polled: often while anything waits on it (requests,
+  /// replicas not yet ready), rarely when idle.
+  std::chrono::milliseconds RefreshPeriodLocked() const {
+    bool unready = false;
+    for (const auto& [name, r] : replicas_state_) unready |= !r.ready;
+    return pending_.empty() && !unready ? std::chrono::milliseconds(100)
+                                        : std::chrono::milliseconds(10);
+  }
+
+  /// The earliest of: the next replica refresh, every request deadline, every in-flight
+  /// attempt's deadline and every queued request's back-off end still to come. (A queued request
+  /// already due waits for what it lacks — a ready replica or room in the window — and whatever
+  /// brings that wakes the dispatcher: a refresh, a ping answer, a reply.)
+  Clock::time_point NextWakeLocked(Clock::time_point last_refresh, Clock::time_point now) const {
+    auto next = last_refresh + RefreshPeriodLocked();
+    for (const auto& [id, p] : pending_) {
+      next = std::min(next, p.deadline);
+      if (p.in_flight) next = std::min(next, p.attempt_deadline);
+    }
+    for (auto id : queue_) {
+      auto it = pending_.find(id);
+      if (it != pending_.end() && it->second.not_before > now) {
+        next = std::min(next, it->second.not_before);
+      }
+    }
+    return next;
   }
 
   ClientOptions options_;
@@ -480,6 +572,7 @@ class RequestClient {
   std::size_t rr_ = 0;
   ClientCounters counters_;
   bool stop_ = false;
+  bool wake_ = false;  // set (under mutex_) by anything that gives the dispatcher work
   RpcChannel<Request, RequestPubSub, Reply, ReplyPubSub> channel_;
   std::thread thread_;
 };

@@ -40,12 +40,14 @@ class ServerBase {
  public:
   virtual ~ServerBase() = default;
   virtual const ServerCounters& counters() const = 0;
-  /// Test only (`--test-crash-after N`): SIGKILL the process when a request with points arrives
-  /// after N points were served, to test failover. Negative = off.
+#ifdef HECTOR_TEST_HOOKS
+  /// Test builds only (`--test-crash-after N`, HECTOR_TEST_HOOKS): SIGKILL the process when a
+  /// request with points arrives after N points were served, to test failover. Negative = off.
   void SetTestCrashAfter(long long points) { test_crash_after_points_ = points; }
 
  protected:
   long long test_crash_after_points_ = -1;
+#endif
 };
 
 /// Serves one request/reply topic pair: takes requests addressed to this instance (or to anyone),
@@ -132,6 +134,7 @@ class RequestServer final : public ServerBase {
 
   void Serve(const Request& request, std::chrono::steady_clock::time_point received_at,
              bool shutting_down) {
+#ifdef HECTOR_TEST_HOOKS
     if constexpr (requires { request.points(); }) {
       if (test_crash_after_points_ >= 0 && !request.points().empty() &&
           static_cast<long long>(counters_.points.load()) >= test_crash_after_points_) {
@@ -139,6 +142,7 @@ class RequestServer final : public ServerBase {
         raise(SIGKILL);
       }
     }
+#endif
     Reply reply;
     reply.header(ToWire(ReplyHeader{FromWire(request.header()), instance_}));
     Status status;
