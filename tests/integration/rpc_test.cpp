@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <cstdlib>
 #include <deque>
 #include <fstream>
 #include <regex>
@@ -118,6 +119,74 @@ TEST(Rpc, ManyInFlightToTwoReplicasOutOfOrderEachReplyMatchesItsRequest) {
               static_cast<unsigned long long>(c.answered_per_replica["echo-a"]),
               static_cast<unsigned long long>(c.answered_per_replica["echo-b"]),
               static_cast<unsigned long long>(c.resent));
+}
+
+// Issue 17: a client destroyed while replies arrive. Each round submits requests to a replica
+// that answers within 0–1 ms and destroys the client at once, so replies land before, during
+// and after the destructor: every future is fulfilled exactly once (answered, or kFailed "client
+// stopped"), nothing throws std::future_error in the reply listener, and no round hangs.
+// HECTOR_TEST_DESTROY_ROUNDS overrides the round count (250: ~30 s; 1000 for the tsan run).
+TEST(Rpc, ClientDestroyedWhileRepliesArriveCompletesEveryRequestOnce) {
+  Bus bus;
+  bus.Start("echo-fast", {"--test-delay-max-ms", "1"});
+  dds::Participant participant(bus.Options("client"));
+  const char* env = std::getenv("HECTOR_TEST_DESTROY_ROUNDS");
+  const int rounds = env != nullptr ? std::atoi(env) : 250;
+  int answered = 0, stopped = 0;
+  const auto start = Clock::now();
+  for (int round = 0; round < rounds; ++round) {
+    std::vector<std::future<EchoClient::Result>> futures;
+    {
+      EchoClient client(participant, EchoOptions());
+      // Every round waits for the replica (its endpoints are new), so the requests go out.
+      ASSERT_TRUE(client.WaitForReplicas(1, 10s)) << "round " << round;
+      for (std::size_t k = 0; k < 4; ++k) futures.push_back(client.Submit(MakeRequest(k, 1)));
+      if (round % 2 == 1) std::this_thread::sleep_for(std::chrono::microseconds(300 * (round % 7)));
+    }  // destroyed here, replies still arriving
+    for (auto& f : futures) {
+      ASSERT_EQ(f.wait_for(0s), std::future_status::ready) << "round " << round;
+      auto r = f.get();
+      if (r.status.ok()) {
+        ++answered;
+      } else {
+        ASSERT_EQ(r.status.code, StatusCode::kFailed) << r.status.message;
+        EXPECT_NE(r.status.message.find("client stopped"), std::string::npos) << r.status.message;
+        ++stopped;
+      }
+    }
+  }
+  std::printf("[ measured ] %d rounds in %.1f s: %d answered, %d completed by the destructor\n",
+              rounds, std::chrono::duration<double>(Clock::now() - start).count(), answered,
+              stopped);
+  EXPECT_EQ(answered + stopped, 4 * rounds);
+}
+
+// Issue 17: one lost request (its first attempt dropped by the replica) is recovered from the
+// round trip measured on this client, not after the whole timeout divided by the attempts: the
+// resend leaves within 2 x the measured round trip and the request completes within ~3 x.
+TEST(Rpc, ALostRequestIsResentAfterTwiceTheMeasuredRoundTripNotTheTimeout) {
+  Bus bus;
+  bus.Start("echo-slow", {"--test-delay-ms", "150", "--test-drop-first-attempt", "11"});
+  dds::Participant participant(bus.Options("client"));
+  auto o = EchoOptions();
+  o.timeout = 30s;  // before issue 17: the lost request waited 30 s / 3 attempts = 10 s
+  EchoClient client(participant, o);
+  ASSERT_TRUE(client.WaitForReplicas(1, 10s));
+  for (std::size_t k = 0; k < 10; ++k) ExpectEcho(MakeRequest(k, 1), client.Submit(MakeRequest(k, 1)).get());
+  const double rtt_ms = client.smoothed_round_trip_ms();
+  const auto attempt_timeout = client.current_attempt_timeout();
+  EXPECT_GE(rtt_ms, 145.0);
+  EXPECT_LE(attempt_timeout.count(), 2.0 * rtt_ms) << "srtt " << rtt_ms << " ms";
+  const auto t0 = Clock::now();
+  auto r = client.Submit(MakeRequest(10, 1)).get();  // request id 11: its first attempt is lost
+  const double took_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  ASSERT_EQ(r.request_id, 11u);
+  ExpectEcho(MakeRequest(10, 1), r);
+  EXPECT_EQ(r.attempts, 2u);
+  EXPECT_LE(took_ms, 3.0 * rtt_ms + 50.0) << "srtt " << rtt_ms << " ms";
+  EXPECT_EQ(client.counters().resent, 1u);
+  std::printf("[ measured ] srtt %.1f ms, attempt timeout %lld ms, lost request answered after %.1f ms\n",
+              rtt_ms, static_cast<long long>(attempt_timeout.count()), took_ms);
 }
 
 TEST(Rpc, DroppedRequestTimesOutWithinTimeoutPlusOneSecondOthersOk) {

@@ -4,8 +4,9 @@
 //            iterations = i, status kOk.
 // With `aircraft.sha256` set it fetches that model by hash (cached) and puts the document's
 // length in every point's `flags` and its name in the reply message.
-// Test flags: --test-delay-max-ms D (uniform random delay per request), --test-drop-request K
-// (never answer request id K, on any attempt), --test-crash-after N (SIGKILL itself when a
+// Test flags: --test-delay-max-ms D (uniform random delay per request), --test-delay-ms D (a
+// fixed delay per request), --test-drop-request K (never answer request id K, on any attempt),
+// --test-drop-first-attempt K (drop attempt 0 of request id K, answer its resends), --test-crash-after N (SIGKILL itself when a
 // request arrives after N answered ones).
 #include <signal.h>
 
@@ -23,7 +24,9 @@ namespace {
 
 struct EchoFlags {
   int delay_max_ms = 0;
+  int delay_ms = 0;
   long long drop_request = -1;
+  long long drop_first_attempt = -1;
   long long crash_after = -1;
 };
 
@@ -36,7 +39,10 @@ int Main(int argc, char** argv) {
   spec.description = "hector test echo service (not shipped)";
   spec.add_flags = [flags](CLI::App& app) {
     app.add_option("--test-delay-max-ms", flags->delay_max_ms, "random delay per request");
+    app.add_option("--test-delay-ms", flags->delay_ms, "fixed delay per request");
     app.add_option("--test-drop-request", flags->drop_request, "never answer this request id");
+    app.add_option("--test-drop-first-attempt", flags->drop_first_attempt,
+                   "drop the first attempt of this request id (answer its resends)");
     app.add_option("--test-crash-after", flags->crash_after,
                    "SIGKILL itself on the request after N answered");
   };
@@ -52,6 +58,7 @@ int Main(int argc, char** argv) {
           if (req.points().empty()) return {StatusCode::kOk, "ready"};
           auto id = static_cast<long long>(req.header().request_id());
           if (flags->crash_after >= 0 && *served >= flags->crash_after) raise(SIGKILL);
+          if (flags->delay_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(flags->delay_ms));
           if (flags->delay_max_ms > 0) {
             std::uniform_int_distribution<int> d(0, flags->delay_max_ms);
             std::this_thread::sleep_for(std::chrono::milliseconds(d(*rng)));
@@ -79,7 +86,9 @@ int Main(int argc, char** argv) {
           return {StatusCode::kOk, message};
         });
     server->SetIntakeFilter([flags](const v1::TrimRequest& req) {
-      return static_cast<long long>(req.header().request_id()) != flags->drop_request;
+      const auto id = static_cast<long long>(req.header().request_id());
+      if (id == flags->drop_first_attempt && req.header().attempt() == 0) return false;
+      return id != flags->drop_request;
     });
     servers.push_back(std::move(server));
     return servers;

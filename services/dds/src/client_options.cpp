@@ -14,6 +14,10 @@ void ClientOptions::Validate() const {
   if (timeout.count() <= 0) {
     throw ConfigError({"client"}, "timeout_ms", std::to_string(timeout.count()), "timeout > 0");
   }
+  if (attempt_timeout.count() < 0 || min_attempt_timeout.count() <= 0) {
+    throw ConfigError({"client"}, "attempt_timeout_ms", std::to_string(attempt_timeout.count()),
+                      "attempt_timeout >= 0 (0 = adaptive) and min_attempt_timeout > 0");
+  }
   if (role.empty() || request_topic.empty() || reply_topic.empty()) {
     throw ConfigError({"client"}, "role/topics", role, "role and both topic names must be set");
   }

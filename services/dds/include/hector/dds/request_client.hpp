@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <deque>
 #include <future>
@@ -34,7 +35,12 @@ struct ClientOptions {
   std::string run_id;                 // empty = a fresh UUID
   std::size_t window = 64;            // requests in flight over all replicas (<= 256, the depth)
   std::chrono::milliseconds timeout{5000};          // per request, relative, all attempts
-  std::chrono::milliseconds attempt_timeout{0};     // 0 = timeout / max_attempts
+  /// > 0: every attempt waits this long. 0 (default): adaptive — from the round trips measured
+  /// on this client (srtt + 4 rttvar, RFC 6298 style, first attempts only), at least
+  /// min_attempt_timeout and at most timeout / max_attempts (also the value before any
+  /// measurement); each resend waits twice the previous, the last attempt all that is left.
+  std::chrono::milliseconds attempt_timeout{0};
+  std::chrono::milliseconds min_attempt_timeout{200};  // below: scheduling noise on a loaded host
   std::uint32_t max_attempts = 3;     // sends per request, each to a different replica if any
   std::chrono::milliseconds backoff{20};            // before a resend, doubled per attempt
   std::chrono::milliseconds ping_interval{200};     // readiness ping repeat until answered
@@ -78,9 +84,9 @@ class RequestClient {
                  [this](Reply&& r) { OnReply(std::move(r)); }) {
     options_.Validate();
     if (options_.run_id.empty()) options_.run_id = RandomUuid();
-    if (options_.attempt_timeout.count() <= 0) {
-      options_.attempt_timeout = options_.timeout / static_cast<int>(options_.max_attempts);
-    }
+    adaptive_ = options_.attempt_timeout.count() <= 0;
+    max_attempt_timeout_ = options_.timeout / static_cast<int>(options_.max_attempts);
+    if (adaptive_) options_.attempt_timeout = max_attempt_timeout_;
     thread_ = std::thread([this] { Run(); });
   }
 
@@ -188,7 +194,7 @@ class RequestClient {
     std::uint64_t id = 0;
     Request request;
     std::promise<Result> promise;
-    Clock::time_point submitted, deadline, not_before, attempt_deadline;
+    Clock::time_point submitted, deadline, not_before, attempt_deadline, attempt_sent;
     std::uint32_t attempts = 0;
     bool in_flight = false;
     std::string target;
@@ -240,6 +246,45 @@ class RequestClient {
     out.clear();
   }
 
+  /// The wait of attempt `attempt` (1-based): fixed, or the adaptive timeout doubled per
+  /// resend, bounded by [min_attempt_timeout, timeout / max_attempts].
+  std::chrono::milliseconds AttemptTimeoutLocked(std::uint32_t attempt) const {
+    if (!adaptive_) return options_.attempt_timeout;
+    auto base = max_attempt_timeout_;
+    if (rtt_samples_ > 0) {
+      const double rto_ms = srtt_ms_ + 4.0 * rttvar_ms_;
+      base = std::chrono::milliseconds(static_cast<long long>(std::ceil(rto_ms)));
+    }
+    base = std::clamp(base, std::min(options_.min_attempt_timeout, max_attempt_timeout_),
+                      max_attempt_timeout_);
+    const std::chrono::milliseconds scaled = base * (1LL << std::min<std::uint32_t>(attempt - 1, 10));
+    return std::min(max_attempt_timeout_, scaled);
+  }
+
+  void SampleRoundTripLocked(Clock::duration rtt) {
+    const double ms = std::chrono::duration<double, std::milli>(rtt).count();
+    if (rtt_samples_++ == 0) {
+      srtt_ms_ = ms;
+      rttvar_ms_ = ms / 2.0;
+    } else {
+      rttvar_ms_ = 0.75 * rttvar_ms_ + 0.25 * std::abs(srtt_ms_ - ms);
+      srtt_ms_ = 0.875 * srtt_ms_ + 0.125 * ms;
+    }
+  }
+
+ public:
+  /// The smoothed round trip measured so far (ms; 0 before the first reply) and the attempt
+  /// timeout a first attempt would get now.
+  double smoothed_round_trip_ms() const {
+    std::lock_guard lock(mutex_);
+    return srtt_ms_;
+  }
+  std::chrono::milliseconds current_attempt_timeout() const {
+    std::lock_guard lock(mutex_);
+    return AttemptTimeoutLocked(1);
+  }
+
+ private:
   std::size_t ReadyCountLocked() const {
     std::size_t n = 0;
     for (const auto& [id, r] : replicas_state_) n += r.ready ? 1 : 0;
@@ -329,13 +374,20 @@ class RequestClient {
         ++counters_.answered_per_replica[h.server_instance()];
         Complete(p, status, std::move(reply), h.server_instance());
         pending_.erase(it);
-      } else if (p.in_flight && p.target == h.server_instance()) {
+      } else if (p.in_flight && p.target == h.server_instance() &&
+                 h.request().attempt() + 1 == p.attempts) {
+        // Only the answer to the attempt in flight: a late kTimeout of an earlier attempt (that
+        // replica was busy, the client resent meanwhile) says nothing about the current one.
         Retry(id, p, h.server_instance() + " answered " + std::string(ToString(status.code)),
               Clock::now());
       }
       Wake();
       cv_.notify_all();
       return;
+    }
+    if (p.attempts == 1 && h.request().attempt() == 0 && p.in_flight &&
+        p.target == h.server_instance()) {
+      SampleRoundTripLocked(Clock::now() - p.attempt_sent);  // never a resent one (Karn)
     }
     ReleaseTarget(p);
     queue_.erase(std::remove(queue_.begin(), queue_.end(), id), queue_.end());
@@ -452,7 +504,10 @@ class RequestClient {
     ++p.attempts;
     p.target = *target;
     p.tried.push_back(*target);
-    p.attempt_deadline = std::min(p.deadline, now + options_.attempt_timeout);
+    p.attempt_sent = now;
+    p.attempt_deadline = p.attempts >= options_.max_attempts
+                             ? p.deadline  // the last attempt: all that is left
+                             : std::min(p.deadline, now + AttemptTimeoutLocked(p.attempts));
     // The attempt's own deadline travels in the request: a replica that gets to it later (after
     // the client has resent it elsewhere) answers kTimeout instead of computing it twice.
     Outgoing o;
@@ -505,7 +560,10 @@ class RequestClient {
           pending_.erase(id);
         } else {
           Retry(id, p, "no reply from " + p.target + " within " +
-                           std::to_string(options_.attempt_timeout.count()) + " ms", now);
+                           std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(
+                                              p.attempt_deadline - p.attempt_sent)
+                                              .count()) +
+                           " ms", now);
         }
       }
       // Send while the window has room.
@@ -573,6 +631,10 @@ class RequestClient {
   ClientCounters counters_;
   bool stop_ = false;
   bool wake_ = false;  // set (under mutex_) by anything that gives the dispatcher work
+  bool adaptive_ = true;
+  std::chrono::milliseconds max_attempt_timeout_{0};
+  double srtt_ms_ = 0.0, rttvar_ms_ = 0.0;
+  std::uint64_t rtt_samples_ = 0;
   RpcChannel<Request, RequestPubSub, Reply, ReplyPubSub> channel_;
   std::thread thread_;
 };
