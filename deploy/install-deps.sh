@@ -2,7 +2,18 @@
 # Installs every Debian 12 package that hector's build, tests and demo use.
 # Idempotent and non-interactive: when dpkg-query finds every package installed it does nothing
 # (no apt-get update, no network). Run as root or with sudo available.
+#
+# Optional groups, installed only when asked for (never by `make test` or `make demo`):
+#   --fuzz   the libFuzzer toolchain of `make fuzz` (issue 17 item 4)
 set -euo pipefail
+
+want_fuzz=0
+for arg in "$@"; do
+  case "$arg" in
+    --fuzz) want_fuzz=1 ;;
+    *) echo "install-deps: unknown option '$arg' (known: --fuzz)" >&2; exit 2 ;;
+  esac
+done
 
 packages=(
   # toolchain
@@ -32,6 +43,16 @@ packages=(
   # multicast inside them, tcpdump to capture the bridge (the encryption check), util-linux nsenter
   iproute2 nftables tcpdump util-linux
 )
+
+if [[ $want_fuzz -eq 1 ]]; then
+  packages+=(
+    # libFuzzer ships in clang's runtime (libclang-rt-16-dev: -fsanitize=fuzzer, ASan, UBSan);
+    # llvm-16 provides llvm-symbolizer, without which sanitizer reports carry bare addresses;
+    # libomp-16-dev because Debian's SUNDIALS CMake package asks for OpenMP, which clang finds
+    # only with LLVM's runtime
+    clang-16 libclang-rt-16-dev llvm-16 libomp-16-dev
+  )
+fi
 
 missing=()
 for p in "${packages[@]}"; do
