@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <exception>
 
+#include "hector/common/chunks.hpp"
 #include "hector/common/sha256.hpp"
 
 namespace hector::orchestrator {
@@ -385,9 +386,10 @@ Status JobServer::Fetch(const v2::JobCommand& command, v2::JobCommandReply& repl
     std::lock_guard lock(mutex_);
     cache_ = {key, bytes, sha};
   }
-  const std::size_t count = std::max<std::size_t>(1, (bytes.size() + kJobChunkBytes - 1) / kJobChunkBytes);
+  const std::size_t count = ChunkCount(bytes.size(), kJobChunkBytes);
   const std::size_t index = command.chunk_index();
-  if (index >= count) {
+  const auto span = ChunkAt(bytes.size(), kJobChunkBytes, index);
+  if (!span) {
     return {StatusCode::kBadRequest,
             "chunk " + std::to_string(index) + " of " + std::to_string(count) + " does not exist"};
   }
@@ -407,13 +409,11 @@ Status JobServer::Fetch(const v2::JobCommand& command, v2::JobCommandReply& repl
       it->second = std::chrono::steady_clock::now() + options_.read_lease;
     }
   }
-  const std::size_t begin = index * kJobChunkBytes;
-  const std::size_t end = std::min(bytes.size(), begin + kJobChunkBytes);
   reply.chunk_index(static_cast<std::uint32_t>(index));
   reply.chunk_count(static_cast<std::uint32_t>(count));
   reply.payload_sha256(sha);
-  reply.chunk().assign(bytes.begin() + static_cast<std::ptrdiff_t>(begin),
-                       bytes.begin() + static_cast<std::ptrdiff_t>(end));
+  reply.chunk().assign(bytes.begin() + static_cast<std::ptrdiff_t>(span->begin),
+                       bytes.begin() + static_cast<std::ptrdiff_t>(span->end));
   return {StatusCode::kOk, "chunk"};
 }
 

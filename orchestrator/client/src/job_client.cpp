@@ -13,21 +13,28 @@
 #include <map>
 #include <mutex>
 #include <set>
+#include <string_view>
 #include <thread>
 
+#include "hector/common/chunks.hpp"
 #include "hector/common/identity.hpp"
-#include "hector/common/sha256.hpp"
 #include "hector/common/errors.hpp"
 #include "hector/dds/profiles.hpp"
 #include "hector/dds/replica_set.hpp"
 #include "hector/dds/request_client.hpp"
 #include "job_msgsPubSubTypes.h"
+#include "hector/dds/type_support.hpp"
 
 namespace hector::client {
 
 namespace {
 
 namespace fdds = eprosima::fastdds::dds;
+
+// The largest payload a fetch accepts: far above any result hector makes (a 12-point sweep is a
+// few MiB) and below protobuf's 2 GiB message ceiling, so a wrong chunk count from a server cannot
+// make the client ask for, or hold, more than this.
+constexpr std::size_t kMaxFetchBytes = std::size_t{1} << 30;
 
 using CommandClient = dds::RequestClient<v2::JobCommand, v2::JobCommandPubSubType, v2::JobCommandReply,
                                          v2::JobCommandReplyPubSubType>;
@@ -77,7 +84,7 @@ class Reader final : public fdds::DataReaderListener {
   Reader(dds::Participant& participant, const std::string& topic, const char* profile,
          std::function<void(T&&)> on_sample, std::function<void(int)> on_matched = {})
       : participant_(participant), on_sample_(std::move(on_sample)), on_matched_(std::move(on_matched)) {
-    auto* t = participant_.GetTopic(topic, fdds::TypeSupport(new PubSub()));
+    auto* t = participant_.GetTopic(topic, dds::MakeTypeSupport<PubSub>());
     reader_ = participant_.subscriber()->create_datareader_with_profile(
         t, profile, this, fdds::StatusMask::data_available() << fdds::StatusMask::subscription_matched());
     if (reader_ == nullptr) throw std::runtime_error("cannot create a reader of " + topic + " (" + profile + ")");
@@ -215,26 +222,23 @@ struct JobClient::Impl {
 
   std::string Fetch(const std::string& job, v2::JobPayload payload, std::uint64_t point) {
     const std::string target = OrchestratorOf(job);
-    std::string bytes;
-    std::string sha;
-    std::uint32_t count = 1;
-    for (std::uint32_t i = 0; i < count; ++i) {
+    // The replies are checked chunk by chunk (hector/common/chunks.hpp): a reply that is not the
+    // chunk asked for, a changed count or hash, or an announced size over the limit ends the fetch
+    // before more is asked for.
+    ChunkAssembler assembler(kMaxFetchBytes);
+    while (!assembler.complete()) {
       auto c = Command(v2::kJobFetch, job);
       c.payload(payload);
       c.point(point);
-      c.chunk_index(i);
+      c.chunk_index(assembler.next_index());
       auto r = Call(std::move(c), target);
-      if (i == 0) {
-        count = r.chunk_count();
-        sha = r.payload_sha256();
-      } else if (r.payload_sha256() != sha) {
-        throw JobError("kFailed", "job " + job + ": its payload changed while it was fetched");
+      const std::string_view chunk(reinterpret_cast<const char*>(r.chunk().data()), r.chunk().size());
+      if (auto why = assembler.Add(r.chunk_index(), r.chunk_count(), r.payload_sha256(), chunk)) {
+        throw JobError("kFailed", "job " + job + ": " + *why);
       }
-      bytes.append(r.chunk().begin(), r.chunk().end());
     }
-    if (Sha256Hex(bytes) != sha) {
-      throw JobError("kFailed", "job " + job + ": the fetched payload does not match its sha256 " + sha);
-    }
+    std::string bytes;
+    if (auto why = assembler.Finish(&bytes)) throw JobError("kFailed", "job " + job + ": " + *why);
     return bytes;
   }
 };
