@@ -11,6 +11,7 @@
 #include "hector/dds/profiles.hpp"
 #include "hector/dds/security.hpp"
 #include "node_statusPubSubTypes.h"
+#include "hector/dds/type_support.hpp"
 
 namespace hector::dds {
 
@@ -78,7 +79,7 @@ void Drain(fdds::DataReader* reader, std::map<std::string, StatusSample>& out) {
 
 std::vector<NodeEntry> ListNodes(Participant& participant, const NodeListOptions& options) {
   auto* topic = participant.GetTopic(topics::kNodeStatus,
-                                     fdds::TypeSupport(new v1::NodeStatusPubSubType()));
+                                     MakeTypeSupport<v1::NodeStatusPubSubType>());
   auto* reader =
       participant.subscriber()->create_datareader_with_profile(topic, kStatusReaderProfile);
   if (reader == nullptr) {

@@ -12,6 +12,7 @@
 #include "hector/common/identity.hpp"
 #include "hector/dds/profiles.hpp"
 #include "node_statusPubSubTypes.h"
+#include "hector/dds/type_support.hpp"
 
 namespace hector::dds {
 
@@ -21,7 +22,7 @@ NodeStatusPublisher::NodeStatusPublisher(Participant& participant, std::function
                                          std::chrono::milliseconds period)
     : participant_(participant), load_(std::move(load)), period_(period) {
   auto* topic = participant_.GetTopic(topics::kNodeStatus,
-                                      fdds::TypeSupport(new v1::NodeStatusPubSubType()));
+                                      MakeTypeSupport<v1::NodeStatusPubSubType>());
   writer_ = participant_.publisher()->create_datawriter_with_profile(topic, kStatusWriterProfile);
   if (writer_ == nullptr) {
     throw ConfigError({topics::kNodeStatus}, "datawriter", kStatusWriterProfile,

@@ -8,6 +8,7 @@
 #include "hector/common/errors.hpp"
 #include "hector/dds/profiles.hpp"
 #include "node_statusPubSubTypes.h"
+#include "hector/dds/type_support.hpp"
 
 namespace hector::dds {
 
@@ -16,7 +17,7 @@ namespace fdds = eprosima::fastdds::dds;
 ReplicaSet::ReplicaSet(Participant& participant, std::string role)
     : participant_(participant), role_(std::move(role)) {
   auto* topic = participant_.GetTopic(topics::kNodeStatus,
-                                      fdds::TypeSupport(new v1::NodeStatusPubSubType()));
+                                      MakeTypeSupport<v1::NodeStatusPubSubType>());
   reader_ = participant_.subscriber()->create_datareader_with_profile(topic, kStatusReaderProfile);
   if (reader_ == nullptr) {
     throw ConfigError({topics::kNodeStatus}, "datareader", kStatusReaderProfile, "must be created");

@@ -15,6 +15,7 @@
 #include "job_msgsPubSubTypes.h"
 #include "orchestrator_msgsPubSubTypes.h"
 #include "trim_msgsPubSubTypes.h"
+#include "hector/dds/type_support.hpp"
 
 namespace hector::dds {
 
@@ -631,7 +632,7 @@ Json J(const v1::ModelReply& s) {
 template <class T, class PubSub>
 TopicType Entry() {
   TopicType t;
-  t.make_type_support = [] { return eprosima::fastdds::dds::TypeSupport(new PubSub()); };
+  t.make_type_support = [] { return MakeTypeSupport<PubSub>(); };
   t.type_name = t.make_type_support().get_type_name();
   t.to_json = [](const void* sample) { return J(*static_cast<const T*>(sample)); };
   return t;

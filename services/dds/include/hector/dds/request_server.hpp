@@ -21,6 +21,7 @@
 #include "hector/dds/profiles.hpp"
 #include "hector/dds/security.hpp"
 #include "hector/dds/work_queue.hpp"
+#include "hector/dds/type_support.hpp"
 
 namespace hector::dds {
 
@@ -68,8 +69,8 @@ class RequestServer final : public ServerBase {
         listener_(this) {
     namespace fdds = eprosima::fastdds::dds;
     auto* req_topic =
-        participant_.GetTopic(request_topic, fdds::TypeSupport(new RequestPubSub()));
-    auto* rep_topic = participant_.GetTopic(reply_topic, fdds::TypeSupport(new ReplyPubSub()));
+        participant_.GetTopic(request_topic, MakeTypeSupport<RequestPubSub>());
+    auto* rep_topic = participant_.GetTopic(reply_topic, MakeTypeSupport<ReplyPubSub>());
     writer_ = participant_.publisher()->create_datawriter_with_profile(rep_topic, kRpcWriterProfile);
     if (writer_ == nullptr) {
       throw ConfigError({reply_topic}, "datawriter", kRpcWriterProfile,

@@ -14,6 +14,7 @@
 #include "hector/dds/participant.hpp"
 #include "hector/dds/profiles.hpp"
 #include "hector/dds/security.hpp"
+#include "hector/dds/type_support.hpp"
 
 namespace hector::dds {
 
@@ -29,8 +30,8 @@ class RpcChannel {
              const std::string& reply_topic, ReplyHandler on_reply)
       : participant_(participant), on_reply_(std::move(on_reply)), listener_(this) {
     namespace fdds = eprosima::fastdds::dds;
-    auto* req = participant_.GetTopic(request_topic, fdds::TypeSupport(new RequestPubSub()));
-    auto* rep = participant_.GetTopic(reply_topic, fdds::TypeSupport(new ReplyPubSub()));
+    auto* req = participant_.GetTopic(request_topic, MakeTypeSupport<RequestPubSub>());
+    auto* rep = participant_.GetTopic(reply_topic, MakeTypeSupport<ReplyPubSub>());
     writer_ = participant_.publisher()->create_datawriter_with_profile(req, kRpcWriterProfile);
     if (writer_ == nullptr) {
       throw ConfigError({request_topic}, "datawriter", kRpcWriterProfile,

@@ -11,6 +11,7 @@
 #include "hector/common/errors.hpp"
 #include "hector/dds/participant.hpp"
 #include "hector/dds/profiles.hpp"
+#include "hector/dds/type_support.hpp"
 
 namespace hector::dds {
 
@@ -20,7 +21,7 @@ class TopicWriter {
   TopicWriter(Participant& participant, const std::string& topic, const char* profile)
       : participant_(participant) {
     namespace fdds = eprosima::fastdds::dds;
-    auto* t = participant_.GetTopic(topic, fdds::TypeSupport(new PubSub()));
+    auto* t = participant_.GetTopic(topic, MakeTypeSupport<PubSub>());
     writer_ = participant_.publisher()->create_datawriter_with_profile(t, profile);
     if (writer_ == nullptr) throw ConfigError({topic}, "datawriter", profile, "must be created");
   }
