@@ -1,4 +1,7 @@
 // MissionResult <-> hector.doc.MissionResultMsg (idl/hector/proto/result.proto), field by field.
+#include <google/protobuf/io/coded_stream.h>
+#include <google/protobuf/io/zero_copy_stream_impl_lite.h>
+
 #include "hector/proto/result.pb.h"
 #include "mission_job.hpp"
 #include "result_codec_detail.hpp"
@@ -325,12 +328,24 @@ void FromMsg(const doc::MissionResultMsg& m, mission::MissionResult* v) {
 void detail::ProvenanceToMsg(const mission::Provenance& v, doc::ProvenanceMsg* m) { ToMsg(v, m); }
 void detail::ProvenanceFromMsg(const doc::ProvenanceMsg& m, mission::Provenance* v) { FromMsg(m, v); }
 
+std::string detail::SerializeDeterministic(const google::protobuf::Message& message, const char* what) {
+  std::string out;
+  {
+    google::protobuf::io::StringOutputStream raw(&out);
+    google::protobuf::io::CodedOutputStream coded(&raw);
+    coded.SetSerializationDeterministic(true);
+    // The coded stream flushes into `out` when it goes out of scope.
+    if (!message.SerializeToCodedStream(&coded)) {
+      throw std::runtime_error(std::string("the ") + what + " does not serialize");
+    }
+  }
+  return out;
+}
+
 std::string SerializeResult(const mission::MissionResult& result) {
   doc::MissionResultMsg m;
   ToMsg(result, &m);
-  std::string out;
-  if (!m.SerializeToString(&out)) throw std::runtime_error("the mission result does not serialize");
-  return out;
+  return detail::SerializeDeterministic(m, "mission result");
 }
 
 mission::MissionResult ParseResult(const std::string& bytes) {

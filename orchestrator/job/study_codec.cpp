@@ -386,9 +386,7 @@ std::string SerializeStudyResult(const StudyResult& result) {
     ToMsg(*result.payload_range, result.mission_documents, m.mutable_payload_range());
   }
   if (result.sweep) ToMsg(*result.sweep, m.mutable_sweep());
-  std::string out;
-  if (!m.SerializeToString(&out)) throw std::runtime_error("the study result does not serialize");
-  return out;
+  return detail::SerializeDeterministic(m, "study result");
 }
 
 StudyResult ParseStudyResult(const std::string& bytes) {
