@@ -6,6 +6,7 @@
 
 #include "hector/common/input_check.hpp"
 #include "hector/dds/convert.hpp"
+#include "solver_options_wire.hpp"
 
 namespace hector::emissions {
 
@@ -22,15 +23,10 @@ void AnswerAll(const v1::EmissionsRequest& request, v1::EmissionsReply& reply, c
 Status SolveEmissionsBatch(const CombustorModel& model, const v1::EmissionsRequest& request,
                            v1::EmissionsReply& reply) {
   ChainOptions options;
-  if (request.options().max_iterations() > 0) {
-    options.equilibrium.max_iterations = static_cast<int>(request.options().max_iterations());
-  }
-  if (request.options().tolerance() > 0.0) {
-    options.equilibrium.composition_tolerance = request.options().tolerance();
-  }
   std::string why;
-  if (!options.IsValid(&why)) {
-    Status bad{StatusCode::kBadRequest, "solver options: " + why};
+  const bool applied = ApplySolverOptions(request.options(), &options.equilibrium, &why);
+  if (!applied || !options.IsValid(&why)) {
+    Status bad{StatusCode::kBadRequest, applied ? "solver options: " + why : why};
     AnswerAll(request, reply, bad);
     return bad;
   }

@@ -12,6 +12,7 @@
 #include "hector/common/input_check.hpp"
 #include "hector/dds/convert.hpp"
 #include "hector/emissions/equilibrium.hpp"
+#include "solver_options_wire.hpp"
 #include "hector/emissions/reactants.hpp"
 
 namespace hector::emissions {
@@ -39,16 +40,11 @@ void CheckPoint(const v1::EquilibriumPointRequest& p, InputCheck* check) {
 Status SolveEquilibriumBatch(const ThermoDatabase& db, const v1::EquilibriumRequest& request,
                              v1::EquilibriumReply& reply) {
   EquilibriumOptions options;
-  if (request.options().max_iterations() > 0) {
-    options.max_iterations = static_cast<int>(request.options().max_iterations());
-  }
-  if (request.options().tolerance() > 0.0) {
-    options.composition_tolerance = request.options().tolerance();
-  }
   reply.points().resize(request.points().size());
   std::string why;
-  if (!options.IsValid(&why)) {
-    Status bad{StatusCode::kBadRequest, "solver options: " + why};
+  const bool applied = ApplySolverOptions(request.options(), &options, &why);
+  if (!applied || !options.IsValid(&why)) {
+    Status bad{StatusCode::kBadRequest, applied ? "solver options: " + why : why};
     for (auto& p : reply.points()) p.status(dds::ToWire(bad));
     return bad;
   }
