@@ -232,6 +232,64 @@ TEST(BadInput, EquilibriumRequestEveryFieldAndValue) {
   ExpectBadRequest(reply.points()[0].status(), "fuel", "\"\"", "equilibrium fuel");
 }
 
+// Fuzz finding (tests/fuzz/crashes/requests/timeout-equilibrium-9175040-iterations): solver caps
+// are bounded, so no request holds the service's compute thread for long; 0 keeps the defaults.
+TEST(BadInput, EmissionsAndEquilibriumSolverCapsAreBounded) {
+  const auto db = emissions::ThermoDatabase::Load(SourcePath("data/thermo/nasa9_cea_subset.inp"));
+  auto combustor = emissions::LoadCombustor(SourcePath("data/combustors/allison-250-c20b.textproto"));
+  ASSERT_TRUE(combustor.model);
+  struct Caps {
+    std::uint32_t max_iterations;
+    double tolerance;
+    const char* field;  // the violated one, or nullptr
+    const char* value;
+  };
+  const std::vector<Caps> cases = {{9175040u, 2.05e-289, "max_iterations", "9175040"},
+                                   {1001u, 0.0, "max_iterations", "1001"},
+                                   {0u, 1e-13, "tolerance", "1e-13"},
+                                   {0u, kNaN, "tolerance", "nan"},
+                                   {0u, -1.0, "tolerance", "-1"},
+                                   {1000u, 1e-12, nullptr, nullptr},
+                                   {0u, 0.0, nullptr, nullptr}};
+  for (const auto& c : cases) {
+    const std::string context = "max_iterations " + std::to_string(c.max_iterations);
+    v1::EquilibriumPointRequest p;
+    p.problem(v1::kProblemHP);
+    p.fuel("Jet-A(g)");
+    p.phi(0.5);
+    p.t_in_K(600.0);
+    p.p_atm(10.0);
+    v1::EquilibriumRequest request;
+    request.options().max_iterations(c.max_iterations);
+    request.options().tolerance(c.tolerance);
+    request.points().push_back(p);
+    v1::EquilibriumReply reply;
+    emissions::SolveEquilibriumBatch(db, request, reply);
+    ASSERT_EQ(reply.points().size(), 1u);
+    v1::EmissionsPointRequest e;
+    e.p3_Pa(5.0e5);
+    e.t3_K(500.0);
+    e.w3_kg_per_s(1.0);
+    e.fuel_flow_kg_per_s(0.02);
+    v1::EmissionsRequest erequest;
+    erequest.options(request.options());
+    erequest.points().push_back(e);
+    v1::EmissionsReply ereply;
+    emissions::SolveEmissionsBatch(*combustor.model, erequest, ereply);
+    ASSERT_EQ(ereply.points().size(), 1u);
+    if (c.field == nullptr) {
+      EXPECT_TRUE(reply.points()[0].converged()) << context << ": " << reply.points()[0].status().message();
+      EXPECT_TRUE(ereply.points()[0].converged()) << context << ": " << ereply.points()[0].status().message();
+      continue;
+    }
+    const std::string expected = std::string("options.") + c.field + ": value " + c.value + " violates: ";
+    for (const auto* s : {&reply.points()[0].status(), &ereply.points()[0].status()}) {
+      EXPECT_EQ(s->code(), v1::kBadRequest) << context;
+      EXPECT_NE(s->message().find(expected), std::string::npos) << "expected '" << expected << "' in: " << s->message();
+    }
+  }
+}
+
 TEST(BadInput, OneFormatterAndNonFiniteOutputsAreFailures) {
   InputCheck check(PointPath(2));
   EXPECT_FALSE(check.InRange("altitude_m", kNaN, -500.0, 20000.0));  // NaN fails every range
