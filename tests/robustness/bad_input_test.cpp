@@ -290,6 +290,59 @@ TEST(BadInput, EmissionsAndEquilibriumSolverCapsAreBounded) {
   }
 }
 
+// Fuzz finding (tests/fuzz/crashes/requests/ubsan-engine-wall-time-5.6e23-s): the trim and engine
+// caps are bounded too; a wall time of 5.6e23 s overflowed the engine's deadline (UB).
+TEST(BadInput, TrimAndEngineSolverCapsAreBounded) {
+  auto aircraft = trim::LoadAircraftModel(SourcePath("data/aircraft/bo105.textproto"));
+  auto engine = engine::LoadEngineModel(SourcePath("data/engines/allison-250-c20b.textproto"));
+  ASSERT_TRUE(aircraft.aircraft);
+  ASSERT_TRUE(engine.engine);
+  struct Caps {
+    std::uint32_t max_iterations;
+    double wall_time_cap_s;
+    const char* rule;  // in the message, or nullptr for a valid request
+  };
+  const std::vector<Caps> cases = {{0u, 5.6295e23, "0 < max_wall_time_s <= 60"},
+                                   {0u, 61.0, "0 < max_wall_time_s <= 60"},
+                                   {10001u, 0.0, "max_iterations in 1..10000"},
+                                   {4294967295u, 0.0, "max_iterations in 1..10000"},
+                                   {0u, 60.0, nullptr}};
+  for (const auto& c : cases) {
+    const std::string context = "max_iterations " + std::to_string(c.max_iterations) + " wall " +
+                                std::to_string(c.wall_time_cap_s);
+    v1::TrimRequest trim_request;
+    trim_request.options().max_iterations(c.max_iterations);
+    trim_request.options().wall_time_cap_s(c.wall_time_cap_s);
+    v1::TrimPointRequest t;
+    t.airspeed_m_per_s(30.0);
+    t.gross_mass_kg(2200.0);
+    t.height_agl_m(-1.0);
+    trim_request.points().push_back(t);
+    v1::TrimReply trim_reply;
+    trim::SolveTrimBatch(*aircraft.aircraft, trim_request, trim_reply);
+    v1::EngineRequest engine_request;
+    engine_request.options(trim_request.options());
+    v1::EnginePointRequest e;
+    e.shaft_power_W(150e3);
+    engine_request.points().push_back(e);
+    v1::EngineReply engine_reply;
+    engine::SolveEngineBatch(*engine.engine, engine_request, engine_reply);
+    ASSERT_EQ(trim_reply.points().size(), 1u);
+    ASSERT_EQ(engine_reply.points().size(), 1u);
+    const auto& ts = trim_reply.points()[0].status();
+    const auto& es = engine_reply.points()[0].status();
+    if (c.rule == nullptr) {
+      EXPECT_TRUE(trim_reply.points()[0].converged()) << context << ": " << ts.message();
+      EXPECT_TRUE(engine_reply.points()[0].converged()) << context << ": " << es.message();
+      continue;
+    }
+    for (const auto* s : {&ts, &es}) {
+      EXPECT_EQ(s->code(), v1::kBadRequest) << context;
+      EXPECT_NE(s->message().find(c.rule), std::string::npos) << context << ": " << s->message();
+    }
+  }
+}
+
 TEST(BadInput, OneFormatterAndNonFiniteOutputsAreFailures) {
   InputCheck check(PointPath(2));
   EXPECT_FALSE(check.InRange("altitude_m", kNaN, -500.0, 20000.0));  // NaN fails every range

@@ -239,7 +239,10 @@ bool Options::IsValid(std::string* why) const {
   };
   if (max_iterations < 1 || max_iterations > 10000) return fail("max_iterations in 1..10000");
   if (!(tolerance > 0.0 && tolerance < 1e-2)) return fail("0 < tolerance < 1e-2");
-  if (!(max_wall_time_s > 0.0)) return fail("max_wall_time_s > 0");
+  // At most a minute: requests set it (v1::SolverOptions wall_time_cap_s), and the deadline is a
+  // steady_clock time point — 5.6e23 s (found by tests/fuzz/requests_fuzz.cpp) overflowed its
+  // nanosecond count, undefined behaviour, and a huge cap would hold the compute thread.
+  if (!(max_wall_time_s > 0.0 && max_wall_time_s <= 60.0)) return fail("0 < max_wall_time_s <= 60");
   if (continuation_steps < 1 || continuation_steps > 1000) return fail("continuation_steps 1..1000");
   if (max_continuation_halvings < 0 || max_continuation_halvings > 20) {
     return fail("max_continuation_halvings 0..20");

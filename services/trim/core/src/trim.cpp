@@ -65,8 +65,10 @@ bool Options::IsValid(std::string* why) const {
     if (why) *why = m;
     return false;
   };
-  if (max_iterations < 1) return fail("max_iterations >= 1");
-  if (!(max_wall_time_s > 0.0)) return fail("max_wall_time_s > 0");
+  // Upper bounds because requests set these (v1::SolverOptions) and the service has one compute
+  // thread: an unbounded cap with an unreachable tolerance would hold it for as long as asked.
+  if (max_iterations < 1 || max_iterations > 10000) return fail("max_iterations in 1..10000");
+  if (!(max_wall_time_s > 0.0 && max_wall_time_s <= 60.0)) return fail("0 < max_wall_time_s <= 60");
   if (!(tolerance > 0.0)) return fail("tolerance > 0");
   if (!(fd_step_rad > 0.0 && fd_step_rad < 1e-2)) return fail("0 < fd_step_rad < 1e-2");
   if (rotor.radial_stations < 4 || rotor.azimuth_stations < 8) {
