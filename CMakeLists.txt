@@ -12,6 +12,9 @@ option(HECTOR_WERROR "Treat warnings as errors on project targets" OFF)
 option(HECTOR_BUILD_TESTS "Build the test suite" ON)
 option(HECTOR_BUILD_BENCHMARKS "Build the benchmarks" OFF)
 option(HECTOR_CCACHE "Compile through ccache when it is installed" ON)
+# libFuzzer targets of tests/fuzz (issue 17 item 4): the `fuzz` preset (clang-16, HECTOR_SANITIZE
+# fuzzer-no-link;address;undefined). Without it the same sources are replay tests of make test.
+option(HECTOR_FUZZ "Build the libFuzzer targets (tests/fuzz; needs clang)" OFF)
 
 # ccache (Debian package, installed by deploy/install-deps.sh): a rebuild of unchanged sources, in
 # this tree or another clone or worktree under the same parent (base_dir), is a cache hit.
@@ -94,6 +97,8 @@ endif()
 if(HECTOR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+elseif(HECTOR_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 hector_check_core_links()

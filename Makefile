@@ -4,7 +4,7 @@ PRESET ?= dev
 BUILD_DIR := build
 CTEST_ARGS ?=
 
-.PHONY: deps build test demo lint clean package
+.PHONY: deps build test demo lint clean package fuzz
 
 deps:
 	./deploy/install-deps.sh
@@ -26,5 +26,12 @@ demo: build
 lint:
 	./deploy/lint.sh
 
+# libFuzzer targets (tests/fuzz, issue 17 item 4): installs clang-16 (install-deps.sh --fuzz),
+# builds build-fuzz and runs each target FUZZ_SECONDS (60) s. Not part of make test, which only
+# replays the committed corpus and reproducers (unit.FuzzReplay.*).
+FUZZ_SECONDS ?= 60
+fuzz:
+	FUZZ_SECONDS=$(FUZZ_SECONDS) ./tests/fuzz/run_fuzz.sh
+
 clean:
-	rm -rf $(BUILD_DIR) build-asan build-tsan build-release
+	rm -rf $(BUILD_DIR) build-asan build-tsan build-release build-fuzz

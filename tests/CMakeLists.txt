@@ -153,6 +153,9 @@ add_subdirectory(trim)
 add_subdirectory(engine)
 add_subdirectory(orchestrator)
 add_subdirectory(run)
+# Fuzz targets (issue 17 item 4): replayed on their corpus and reproducers here (unit.FuzzReplay.*),
+# fuzzed by `make fuzz` in the fuzz preset.
+add_subdirectory(fuzz)
 if(HECTOR_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
