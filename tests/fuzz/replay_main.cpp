@@ -45,9 +45,12 @@ int main(int argc, char** argv) {
   std::sort(files.begin(), files.end());  // a stable order, so a failure names the same file
   const auto start = std::chrono::steady_clock::now();
   for (const auto& f : files) {
-    std::fprintf(stderr, "replay %s\n", f.string().c_str());
+    std::fprintf(stderr, "replay %s\n", f.string().c_str());  // before: a crash names its input
     const std::string bytes = hector::fuzz::ReadFileText(f.string());
+    const auto t0 = std::chrono::steady_clock::now();
     LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (ms > 100.0) std::fprintf(stderr, "  slow: %.0f ms\n", ms);
   }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("replayed %zu input(s) in %.2f s\n", files.size(), s);

@@ -36,6 +36,7 @@ using hector::fuzz::Violated;
 // A point costs up to a few ms (an engine off-design Newton, a reactor chain); more points per
 // input would only slow the fuzzer down without reaching new code.
 constexpr std::size_t kMaxPointsPerInput = 4;
+constexpr double kWallTimeCap_s = 0.1;
 
 enum Kind : std::uint8_t { kTrim = 0, kEngine, kRating, kEmissions, kEquilibrium, kKindCount };
 
@@ -91,6 +92,14 @@ void RequireOneReplyPerPoint(const Request& request, const Reply& reply, const c
 template <typename Request>
 void CapPoints(Request& request) {
   if (request.points().size() > kMaxPointsPerInput) request.points().resize(kMaxPointsPerInput);
+  // A point that cannot converge (a tolerance below double precision) runs to its wall-time cap:
+  // 1 s by default for the engine, 5 s for the trim, up to the 60 s a request may ask for. Every
+  // cap inside that rule is cut to 0.1 s here so an input stays fast (the replay of the corpus in
+  // make test included); caps outside the rule are left as they are, for the adapter to refuse.
+  auto& options = request.options();
+  if (options.wall_time_cap_s() == 0.0 || (options.wall_time_cap_s() > kWallTimeCap_s && options.wall_time_cap_s() <= 60.0)) {
+    options.wall_time_cap_s(kWallTimeCap_s);
+  }
   static const bool verbose = std::getenv("HECTOR_FUZZ_VERBOSE") != nullptr;
   if (verbose) {
     std::fprintf(stderr, "%zu point(s), options max_iterations %u tolerance %g wall_time_cap_s %g\n",

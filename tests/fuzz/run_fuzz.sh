@@ -53,10 +53,12 @@ for t in $targets; do
   mkdir -p "$corpus" "$crashes"
   new=$(mktemp -d /tmp/hector-fuzz-new-XXXXXX)
   before=$(ls "$crashes" | wc -l)
+  started=$SECONDS
   # New inputs go to $new (the first directory); the committed corpus is read only here.
   "$exe" -max_total_time="$seconds" -max_len="$(max_len "$t")" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
     -print_final_stats=1 -artifact_prefix="$crashes/" "$new" "$corpus" >"$log_dir/$t.log" 2>&1
   rc=$?
+  ran=$((SECONDS - started))  # shorter than asked when the target stopped at a finding
   # Minimise committed corpus + new inputs into a fresh directory, then replace the corpus.
   min=$(mktemp -d /tmp/hector-fuzz-min-XXXXXX)
   if "$exe" -merge=1 -max_len="$(max_len "$t")" -timeout=10 -rss_limit_mb=2048 "$min" "$corpus" "$new" \
@@ -77,7 +79,7 @@ for t in $targets; do
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log_dir/$t.log" | tail -1)
   cov=$(grep -Eo 'cov: [0-9]+ ft: [0-9]+' "$log_dir/$t.log" | tail -1)
   line=$(printf '%-13s %4ss  execs %-9s %6s/s  %-22s corpus %3s files %6s KiB  reproducers +%s (rc %s)' \
-    "$t" "$seconds" "${execs:-?}" "${rate:-?}" "${cov:-cov: ?}" "$(ls "$corpus" | wc -l)" \
+    "$t" "$ran" "${execs:-?}" "${rate:-?}" "${cov:-cov: ?}" "$(ls "$corpus" | wc -l)" \
     "$(( $(du -sb "$corpus" | cut -f1) / 1024 ))" "$((after - before))" "$rc")
   summary+=("$line")
   echo "$line"
