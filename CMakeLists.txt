@@ -20,6 +20,9 @@ option(HECTOR_TEST_HOOKS "Compile the services' test-only fault-injection flags"
 if(HECTOR_TEST_HOOKS)
   add_compile_definitions(HECTOR_TEST_HOOKS=1)
 endif()
+# libFuzzer targets of tests/fuzz (issue 17 item 4): the `fuzz` preset (clang-16, HECTOR_SANITIZE
+# fuzzer-no-link;address;undefined). Without it the same sources are replay tests of make test.
+option(HECTOR_FUZZ "Build the libFuzzer targets (tests/fuzz; needs clang)" OFF)
 
 # ccache (Debian package, installed by deploy/install-deps.sh): a rebuild of unchanged sources, in
 # this tree or another clone or worktree under the same parent (base_dir), is a cache hit.
@@ -102,6 +105,8 @@ endif()
 if(HECTOR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+elseif(HECTOR_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 hector_check_core_links()
