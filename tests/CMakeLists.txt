@@ -88,6 +88,7 @@ hector_gtest(security_test integration DOMAIN 65 LOCK TIMEOUT 600
 add_dependencies(security_test hector hector-trim hector-engine hector-emissions hector-orchestrator)
 
 # Benchmarks: separate executables, run by hand (docs/benchmarks.md), never a ctest.
+if(HECTOR_BUILD_BENCHMARKS)
 add_executable(hector-rpc-bench bench/rpc_bench.cpp)
 target_link_libraries(hector-rpc-bench PRIVATE hector_test_support hector_dds)
 hector_target_warnings(hector-rpc-bench)
@@ -96,6 +97,7 @@ add_executable(hector-job-bench bench/job_bench.cpp)
 target_link_libraries(hector-job-bench PRIVATE hector_test_support hector_job_client hector_mission_job)
 hector_target_warnings(hector-job-bench)
 add_dependencies(hector-job-bench hector hector-trim hector-engine hector-emissions hector-orchestrator)
+endif()
 
 # Multi-host (issue 16): three network namespaces on a bridge, multicast blocked, a launch document
 # over them, the PATM from host 2, the engine killed and restarted, everything stopped and clean.

@@ -18,10 +18,12 @@ hector_gtest(cli_emissions_test unit SOURCES cli_emissions_test.cpp
 add_dependencies(cli_emissions_test hector)
 
 # Benchmark (run by hand, numbers in docs/benchmarks.md; never a ctest).
+if(HECTOR_BUILD_BENCHMARKS)
 add_executable(hector-equilibrium-bench ${PROJECT_SOURCE_DIR}/tests/bench/equilibrium_bench.cpp)
 target_link_libraries(hector-equilibrium-bench PRIVATE hector_emissions_core)
 target_compile_definitions(hector-equilibrium-bench PRIVATE HECTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 hector_target_warnings(hector-equilibrium-bench)
+endif()
 
 # NOx kinetics, reactor chain and the combustor documents (issue 7, kinetics part).
 # The emissions service over loopback DDS (domain 42, a unique namespace per run).
@@ -31,7 +33,9 @@ hector_gtest(emissions_service_test integration DOMAIN 42 LOCK TIMEOUT 120
 add_dependencies(emissions_service_test hector-emissions hector)
 
 # Chain benchmark (run by hand, numbers in docs/benchmarks.md; never a ctest).
+if(HECTOR_BUILD_BENCHMARKS)
 add_executable(hector-emissions-bench bench/emissions_chain_bench.cpp)
 target_link_libraries(hector-emissions-bench PRIVATE hector_emissions_config)
 target_compile_definitions(hector-emissions-bench PRIVATE HECTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 hector_target_warnings(hector-emissions-bench)
+endif()

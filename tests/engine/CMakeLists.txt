@@ -31,7 +31,9 @@ hector_gtest(engine_service_test integration DOMAIN 41 LOCK TIMEOUT 120
 add_dependencies(engine_service_test hector-engine hector)
 
 # Benchmark: run by hand (docs/benchmarks.md), never a ctest.
+if(HECTOR_BUILD_BENCHMARKS)
 add_executable(hector-engine-bench bench/engine_bench.cpp)
 target_link_libraries(hector-engine-bench PRIVATE hector_engine_config hector_engine_core)
 hector_target_warnings(hector-engine-bench)
 target_compile_definitions(hector-engine-bench PRIVATE ${hector_engine_files})
+endif()

@@ -13,12 +13,14 @@ if(TARGET hector_mission_job)
 endif()
 
 # Benchmark: the loop's own cost against synchronous fakes (run by hand, never a ctest).
+if(HECTOR_BUILD_BENCHMARKS)
 add_executable(hector-mission-loop-bench mission_loop_bench.cpp)
 target_link_libraries(hector-mission-loop-bench PRIVATE hector_mission_core hector_mission_config
                       hector_mission_report)
 target_include_directories(hector-mission-loop-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(hector-mission-loop-bench PRIVATE HECTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 hector_target_warnings(hector-mission-loop-bench)
+endif()
 
 # Level-flight fuel flow against the Bo 105 flight manual through the trim -> engine chain
 # (methodology §2.3; tests/validation/bo105_fuel_flow).

@@ -16,11 +16,13 @@ hector_gtest(cli_trim_calibrate_test unit TIMEOUT 120 SOURCES cli_trim_calibrate
 add_dependencies(cli_trim_calibrate_test hector)
 
 # Benchmark: run by hand (docs/benchmarks.md), never a ctest.
+if(HECTOR_BUILD_BENCHMARKS)
 add_executable(hector-trim-bench bench/trim_bench.cpp)
 target_link_libraries(hector-trim-bench PRIVATE hector_trim_config hector_trim_core)
 hector_target_warnings(hector-trim-bench)
 target_compile_definitions(hector-trim-bench PRIVATE
   HECTOR_BO105_FILE="${PROJECT_SOURCE_DIR}/data/aircraft/bo105.textproto")
+endif()
 
 # Hover power and the flight manual's IGE hover fuel flow (issue 13 item 7): trim → engine model,
 # so it links the engine core as well (label validation).
