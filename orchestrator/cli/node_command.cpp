@@ -114,9 +114,10 @@ int RunInfo(const dds::CommonFlags& flags, const Args& a) {
       n.namespace_name.c_str());
   if (n.has_status) {
     std::printf(
-        "Load: %.3f\nRequests served: %llu\nPer-point cost: %.6f s\n"
+        "Load: %.3f\nRequests served: %llu\nPer-point cost: %.6f s\nQueued: %u of %u\n"
         "Heartbeats: %llu (last received %.1f s ago)\n",
         n.load, static_cast<unsigned long long>(n.requests_served), n.per_point_cost_s,
+        n.queued_requests, n.queue_capacity,
         static_cast<unsigned long long>(n.heartbeat_seq), n.heartbeat_age_s);
   } else {
     std::printf("Status: no NodeStatus received within %.1f s\n", a.timeout_s);

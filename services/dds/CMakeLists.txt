@@ -17,7 +17,8 @@ add_library(hector_dds STATIC
   src/type_registry.cpp
   src/topic_monitor.cpp
   src/replica_set.cpp
-  src/client_options.cpp
+  src/request_client_core.cpp
+  src/target_filter.cpp
   src/model_store.cpp
   src/security.cpp
   ${PROJECT_BINARY_DIR}/generated/dds/builtin_qos.cpp)

@@ -189,6 +189,186 @@ TEST(Rpc, ALostRequestIsResentAfterTwiceTheMeasuredRoundTripNotTheTimeout) {
               rtt_ms, static_cast<long long>(attempt_timeout.count()), took_ms);
 }
 
+// Issue 17: a replica whose bounded work queue is full answers kBusy at once, without computing,
+// and the client sends the request on to the other replica at once: it is not an attempt (no
+// retry is used up, nothing times out), and the request is served by the free replica, not
+// after the full replica's backlog. echo-full computes one request at a time for 300 ms and lets
+// one wait; twelve requests at once send about half its way.
+TEST(Rpc, AFullWorkQueueAnswersBusyAndTheNextReplicaServes) {
+  Bus bus;
+  auto& full = bus.Start("echo-full", {"--queue-depth", "1", "--test-delay-ms", "300"});
+  bus.Start("echo-free");
+  dds::Participant participant(bus.Options("client"));
+  auto o = EchoOptions();
+  o.timeout = 20s;
+  // Fixed attempt timeouts: the adaptive one, learnt from echo-free's ~1 ms answers, would resend
+  // echo-full's 300 ms requests elsewhere, which is not what this test is about.
+  o.attempt_timeout = 5s;
+  EchoClient client(participant, o);
+  ASSERT_TRUE(client.WaitForReplicas(2, 10s));
+  std::vector<v1::TrimRequest> sent;
+  std::vector<std::future<EchoClient::Result>> futures;
+  for (std::size_t k = 0; k < 12; ++k) {
+    sent.push_back(MakeRequest(k, 1));
+    futures.push_back(client.Submit(sent.back()));
+  }
+  std::map<std::string, int> by_server;
+  for (std::size_t k = 0; k < futures.size(); ++k) {
+    auto r = futures[k].get();
+    ExpectEcho(sent[k], r);
+    ++by_server[r.server_instance];
+    EXPECT_LE(r.attempts, 1u) << "a kBusy answer used up an attempt";
+  }
+  auto c = client.counters();
+  EXPECT_GE(c.busy, 1u);
+  EXPECT_EQ(c.resent + c.timed_out + c.failed, 0u);
+  // echo-full computed at most the one it was computing and the one it let wait (and, after its
+  // 300 ms, perhaps one more); everything else went to echo-free.
+  EXPECT_LE(by_server["echo-full"], 3);
+  EXPECT_EQ(by_server["echo-full"] + by_server["echo-free"], 12);
+  full.Signal(SIGTERM);
+  ASSERT_TRUE(full.WaitFor(5000ms).has_value());
+  auto log = ReadFile(bus.logs[0]);
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(\((\d+) kShuttingDown, (\d+) kBusy\))"))) << log;
+  EXPECT_EQ(static_cast<std::uint64_t>(std::stoi(m[2])), c.busy) << log;
+  std::printf("[ measured ] kBusy answers %llu; served by echo-full %d, echo-free %d\n",
+              static_cast<unsigned long long>(c.busy), by_server["echo-full"], by_server["echo-free"]);
+}
+
+// Issue 17: with no other replica, a kBusy request waits for the full one to free up (it is
+// held off about a round trip after each kBusy) and is served within its deadline.
+TEST(Rpc, ABusyReplicaWithNoOtherIsTriedAgainUntilItServes) {
+  Bus bus;
+  bus.Start("echo-only", {"--queue-depth", "1", "--test-delay-ms", "50"});
+  dds::Participant participant(bus.Options("client"));
+  auto o = EchoOptions();
+  o.timeout = 20s;
+  EchoClient client(participant, o);
+  ASSERT_TRUE(client.WaitForReplicas(1, 10s));
+  std::vector<v1::TrimRequest> sent;
+  std::vector<std::future<EchoClient::Result>> futures;
+  for (std::size_t k = 0; k < 8; ++k) {
+    sent.push_back(MakeRequest(k, 1));
+    futures.push_back(client.Submit(sent.back()));
+  }
+  for (std::size_t k = 0; k < futures.size(); ++k) ExpectEcho(sent[k], futures[k].get());
+  auto c = client.counters();
+  EXPECT_GE(c.busy, 1u);
+  EXPECT_EQ(c.answered, 8u);
+  EXPECT_EQ(c.timed_out + c.failed, 0u);
+  std::printf("[ measured ] 8 requests to one replica with a queue of 1: %llu kBusy answers\n",
+              static_cast<unsigned long long>(c.busy));
+}
+
+// Issue 17: replica choice weighted by the load the replicas publish. Both answer a sequential
+// stream at first (no cost known: round-robin); once their NodeStatus carries a per-point cost
+// (echo-slow 40 ms, echo-fast ~0), a sequential stream goes to echo-fast only.
+TEST(Rpc, ReplicaChoiceFollowsThePublishedPerPointCost) {
+  Bus bus;
+  bus.Start("echo-slow", {"--test-delay-ms", "40"});
+  bus.Start("echo-fast");
+  dds::Participant participant(bus.Options("client"));
+  EchoClient client(participant, EchoOptions());
+  ASSERT_TRUE(client.WaitForReplicas(2, 10s));
+  for (std::size_t k = 0; k < 10; ++k) ExpectEcho(MakeRequest(k, 1), client.Submit(MakeRequest(k, 1)).get());
+  auto before = client.counters();
+  EXPECT_GT(before.answered_per_replica["echo-slow"], 0u);
+  EXPECT_GT(before.answered_per_replica["echo-fast"], 0u);
+  std::this_thread::sleep_for(2500ms);  // two NodeStatus periods: both publish their cost
+  for (std::size_t k = 10; k < 40; ++k) ExpectEcho(MakeRequest(k, 1), client.Submit(MakeRequest(k, 1)).get());
+  auto after = client.counters();
+  EXPECT_EQ(after.answered_per_replica["echo-slow"], before.answered_per_replica["echo-slow"]);
+  EXPECT_EQ(after.answered_per_replica["echo-fast"] - before.answered_per_replica["echo-fast"], 30u);
+  std::printf("[ measured ] after the costs were published: echo-fast %llu of 30, echo-slow %llu\n",
+              static_cast<unsigned long long>(after.answered_per_replica["echo-fast"] -
+                                              before.answered_per_replica["echo-fast"]),
+              static_cast<unsigned long long>(after.answered_per_replica["echo-slow"] -
+                                              before.answered_per_replica["echo-slow"]));
+}
+
+// Issue 17: a request reaches only the replica it is addressed to. 100 requests pinned to echo-a:
+// echo-b's reader (a ContentFilteredTopic on the target instance, filtered on the writer's side)
+// receives none of them — only its own readiness pings — and drops nothing as "for other
+// replicas"; echo-a receives all 100 and its pings.
+TEST(Rpc, ARequestReachesOnlyTheReplicaItIsAddressedTo) {
+  Bus bus;
+  auto& a = bus.Start("echo-a");
+  auto& b = bus.Start("echo-b");
+  dds::Participant participant(bus.Options("client"));
+  EchoClient client(participant, EchoOptions());
+  ASSERT_TRUE(client.WaitForReplicas(2, 10s));
+  std::vector<std::future<EchoClient::Result>> futures;
+  for (std::size_t k = 0; k < 100; ++k) futures.push_back(client.Submit(MakeRequest(k, 1), "echo-a"));
+  for (auto& f : futures) EXPECT_EQ(f.get().server_instance, "echo-a");
+  const auto pings = client.counters().pings;
+  a.Signal(SIGTERM);
+  b.Signal(SIGTERM);
+  ASSERT_TRUE(a.WaitFor(5000ms).has_value());
+  ASSERT_TRUE(b.WaitFor(5000ms).has_value());
+  const std::regex served(R"(received (\d+) \((\d+) for other replicas)");
+  std::smatch m;
+  auto log_a = ReadFile(bus.logs[0]);
+  ASSERT_TRUE(std::regex_search(log_a, m, served)) << log_a;
+  EXPECT_GE(std::stoull(m[1]), 100u);
+  EXPECT_EQ(std::stoull(m[2]), 0u);
+  const auto received_a = std::stoull(m[1]);
+  auto log_b = ReadFile(bus.logs[1]);
+  ASSERT_TRUE(std::regex_search(log_b, m, served)) << log_b;
+  EXPECT_LE(std::stoull(m[1]), pings) << "echo-b received requests addressed to echo-a";
+  EXPECT_EQ(std::stoull(m[2]), 0u);
+  std::printf("[ measured ] 100 requests pinned to echo-a: echo-a received %llu, echo-b %s "
+              "(client pings in all: %llu)\n",
+              static_cast<unsigned long long>(received_a), m[1].str().c_str(),
+              static_cast<unsigned long long>(pings));
+}
+
+// Issue 17: the target filter and large requests. A request of 256 points with 32-double warm
+// starts (~85 kB, fragmented over UDP) reaches its replica and is answered, pinned or not.
+TEST(Rpc, AFragmentedRequestPassesTheTargetFilter) {
+  Bus bus;
+  bus.Start("echo-a");
+  bus.Start("echo-b");
+  dds::Participant participant(bus.Options("client"));
+  EchoClient client(participant, EchoOptions());
+  ASSERT_TRUE(client.WaitForReplicas(2, 10s));
+  for (std::size_t k = 0; k < 6; ++k) {
+    auto request = MakeRequest(k, 256);
+    for (auto& p : request.points()) p.warm_start(std::vector<double>(32, 1.0));
+    auto r = client.Submit(request, k % 3 == 0 ? std::string() : (k % 3 == 1 ? "echo-a" : "echo-b")).get();
+    ExpectEcho(request, r);
+  }
+  EXPECT_EQ(client.counters().resent, 0u);
+}
+
+// Issue 17 (found by the soak): a replica SIGKILLed and restarted under its instance name within
+// the participant lease is a new incarnation — the client pings it again before it sends it
+// anything (before: it stayed "ready" and requests were written to a reader not yet matched).
+TEST(Rpc, AReplicaRestartedUnderItsNameIsPingedAgainAndServes) {
+  Bus bus;
+  auto& first = bus.Start("echo-r");
+  dds::Participant participant(bus.Options("client"));
+  EchoClient client(participant, EchoOptions());
+  ASSERT_TRUE(client.WaitForReplicas(1, 10s));
+  for (std::size_t k = 0; k < 5; ++k) ExpectEcho(MakeRequest(k, 1), client.Submit(MakeRequest(k, 1)).get());
+  const auto pings_before = client.counters().pings;
+  first.Signal(SIGKILL);
+  ASSERT_TRUE(first.WaitFor(5000ms).has_value());
+  bus.Start("echo-r");  // same name, new process, well inside the 3 s lease of the old one
+  const auto until = Clock::now() + 10s;
+  while (Clock::now() < until &&
+         !(client.counters().pings > pings_before && client.ReadyReplicas().size() == 1)) {
+    std::this_thread::sleep_for(10ms);
+  }
+  EXPECT_GT(client.counters().pings, pings_before) << "the new incarnation was never pinged";
+  for (std::size_t k = 5; k < 25; ++k) ExpectEcho(MakeRequest(k, 1), client.Submit(MakeRequest(k, 1)).get());
+  auto c = client.counters();
+  EXPECT_EQ(c.failed + c.timed_out, 0u);
+  std::printf("[ measured ] restarted under its name: pings %llu -> %llu, resent %llu\n",
+              static_cast<unsigned long long>(pings_before), static_cast<unsigned long long>(c.pings),
+              static_cast<unsigned long long>(c.resent));
+}
+
 TEST(Rpc, DroppedRequestTimesOutWithinTimeoutPlusOneSecondOthersOk) {
   Bus bus;
   bus.Start("echo-drop", {"--test-drop-request", "7"});
@@ -301,7 +481,7 @@ TEST(Rpc, SigtermWithRequestsInFlightAnswersOkOrShuttingDownAndExitsZero) {
   // kShuttingDown answers reached the client as it sent.
   auto log = ReadFile(bus.logs[0]);
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(received (\d+) \((\d+) for other replicas, (\d+) filtered\), answered (\d+) \((\d+) kShuttingDown\))"))) << log;
+  ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(received (\d+) \((\d+) for other replicas, (\d+) filtered\), answered (\d+) \((\d+) kShuttingDown, (\d+) kBusy\))"))) << log;
   EXPECT_EQ(std::stoi(m[1]) - std::stoi(m[2]) - std::stoi(m[3]), std::stoi(m[4]));
   EXPECT_EQ(std::stoi(m[5]), by_code[StatusCode::kShuttingDown]);
   std::printf("[ measured ] after SIGTERM: kOk %d, kShuttingDown %d, never sent %d\n",

@@ -5,12 +5,12 @@
 // hash, retention that spares a job being fetched, and every state change announced.
 #include <gtest/gtest.h>
 
-#include <thread>
-
+#include <chrono>
 #include <condition_variable>
 #include <filesystem>
 #include <mutex>
 #include <random>
+#include <thread>
 
 #include "hector/common/sha256.hpp"
 #include "job_server.hpp"
@@ -216,10 +216,23 @@ TEST(JobServer, SubmitIsIdempotentAndTheJobIdNamesTheOrchestrator) {
   EXPECT_TRUE(s.ok()) << s.message;
   EXPECT_EQ(f.Fetch(job, v2::kPayloadBundle, 0, &s), "ok:R1");
   // Announced: queued, running, succeeded (the first announcement may be the start's replay).
-  std::lock_guard lock(f.events.m);
-  const auto& st = f.events.states[job];
-  ASSERT_GE(st.size(), 3u);
-  EXPECT_EQ(st.back(), v2::kJobSucceeded);
+  // The announcement follows the store's update on the job's thread: wait for it (bounded).
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  for (;;) {
+    {
+      std::lock_guard lock(f.events.m);
+      const auto& st = f.events.states[job];
+      if ((st.size() >= 3 && st.back() == v2::kJobSucceeded) ||
+          std::chrono::steady_clock::now() > until) {
+        std::string seen;
+        for (auto state : st) seen += std::to_string(static_cast<int>(state)) + " ";
+        ASSERT_GE(st.size(), 3u) << "announced states: " << seen;
+        EXPECT_EQ(st.back(), v2::kJobSucceeded) << "announced states: " << seen;
+        break;
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
 }
 
 TEST(JobServer, BadBundlesAndUnknownJobsAreRefusedWithTheirReason) {

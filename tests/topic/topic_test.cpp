@@ -33,7 +33,8 @@ TEST(Topic, EchoOnceJsonIsTheNodeStatusOfASpawnedService) {
   ASSERT_FALSE(j.is_discarded()) << "stdout is not JSON:\n" << r.out;
   for (const char* key : {"instance_id", "role", "host", "pid", "version", "interface_hash",
                           "namespace_name", "state", "heartbeat_seq", "heartbeat_unix_ns", "load",
-                          "per_point_cost_s", "requests_served"}) {
+                          "per_point_cost_s", "requests_served", "queued_requests",
+                          "queue_capacity"}) {
     EXPECT_TRUE(j.contains(key)) << key << " missing in " << j.dump();
   }
   ASSERT_TRUE(j["pid"].is_number_integer()) << j.dump();

@@ -6,7 +6,7 @@ namespace hector {
 namespace {
 constexpr std::array<std::string_view, kStatusCodeCount> kNames = {
     "kOk",          "kBadRequest", "kUnknownModel", "kIncompatible", "kUnavailable",
-    "kNoConvergence", "kInfeasible", "kFailed",     "kShuttingDown", "kTimeout"};
+    "kNoConvergence", "kInfeasible", "kFailed",     "kShuttingDown", "kTimeout", "kBusy"};
 }  // namespace
 
 std::string_view ToString(StatusCode code) {

@@ -14,6 +14,7 @@ v1::StatusCode ToWire(StatusCode code) {
     case StatusCode::kFailed: return v1::kFailed;
     case StatusCode::kShuttingDown: return v1::kShuttingDown;
     case StatusCode::kTimeout: return v1::kTimeout;
+    case StatusCode::kBusy: return v1::kBusy;
   }
   return v1::kFailed;
 }
@@ -30,6 +31,7 @@ StatusCode FromWire(v1::StatusCode code) {
     case v1::kFailed: return StatusCode::kFailed;
     case v1::kShuttingDown: return StatusCode::kShuttingDown;
     case v1::kTimeout: return StatusCode::kTimeout;
+    case v1::kBusy: return StatusCode::kBusy;
   }
   return StatusCode::kIncompatible;
 }

@@ -161,6 +161,8 @@ std::vector<NodeEntry> ListNodes(Participant& participant, const NodeListOptions
       e.load = s.load();
       e.per_point_cost_s = s.per_point_cost_s();
       e.requests_served = s.requests_served();
+      e.queued_requests = s.queued_requests();
+      e.queue_capacity = s.queue_capacity();
       e.heartbeat_seq = s.heartbeat_seq();
       // Judged by this process's clock only (never the remote host's wall clock): stale when its
       // writer is gone, when its last heartbeat seen here is older than stale_after, or when no
@@ -209,6 +211,7 @@ nlohmann::json ToJson(const NodeEntry& e) {
           {"compatible", e.compatible},     {"stale", e.stale},
           {"heartbeat_age_s", e.heartbeat_age_s}, {"load", e.load},
           {"per_point_cost_s", e.per_point_cost_s}, {"requests_served", e.requests_served},
+          {"queued_requests", e.queued_requests}, {"queue_capacity", e.queue_capacity},
           {"heartbeat_seq", e.heartbeat_seq}};
 }
 

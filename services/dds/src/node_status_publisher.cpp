@@ -85,6 +85,8 @@ void NodeStatusPublisher::Run() {
       auto l = load_();
       status_.load(l.load);
       status_.per_point_cost_s(l.per_point_cost_s);
+      status_.queued_requests(l.queued_requests);
+      status_.queue_capacity(l.queue_capacity);
       status_.requests_served(l.requests_served);
     }
     PublishLocked();

@@ -21,6 +21,7 @@
 #include "hector/dds/log_routing.hpp"
 #include "hector/dds/profiles.hpp"
 #include "hector/dds/security.hpp"
+#include "hector/dds/target_filter.hpp"
 
 namespace hector::dds {
 
@@ -307,6 +308,14 @@ Participant::Participant(ParticipantOptions options)
   if (participant_ == nullptr) {
     throw ConfigError({options_.profile}, "participant", options_.instance_id,
                       "Fast DDS must create the participant (see the fastdds log lines)");
+  }
+  // The target-instance filter (target_filter.hpp) before any writer exists: a replica's filtered
+  // request reader is then filtered on this writer's side.
+  if (participant_->register_content_filter_factory(kTargetFilterClass,
+                                                    &TargetFilterFactory::Instance()) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw ConfigError({options_.profile}, "content filter", kTargetFilterClass,
+                      "Fast DDS must register the target-instance filter factory");
   }
   {
     std::ostringstream self;

@@ -27,6 +27,12 @@ ReplicaSet::ReplicaSet(Participant& participant, std::string role)
 ReplicaSet::~ReplicaSet() { participant_.subscriber()->delete_datareader(reader_); }
 
 std::vector<std::string> ReplicaSet::Poll() {
+  std::vector<std::string> names;
+  for (auto& r : PollWithLoad()) names.push_back(std::move(r.instance));
+  return names;
+}
+
+std::vector<ReplicaInfo> ReplicaSet::PollWithLoad() {
   const auto& self = participant_.options();
   v1::NodeStatus s;
   fdds::SampleInfo info;
@@ -38,6 +44,12 @@ std::vector<std::string> ReplicaSet::Poll() {
                                 s.interface_hash() == self.interface_hash &&
                                 s.namespace_name() == self.namespace_name &&
                                 info.instance_state == fdds::ALIVE_INSTANCE_STATE;
+      auto& l = load_[s.instance_id()];
+      l.instance = s.instance_id();
+      l.load = s.load();
+      l.per_point_cost_s = s.per_point_cost_s();
+      l.queued_requests = s.queued_requests();
+      l.incarnation = s.host() + ":" + std::to_string(s.pid());
     } else {
       // Disposed or writer gone: find the instance's key and mark it not ready.
       auto h = handles_.find(info.instance_handle);
@@ -48,9 +60,9 @@ std::vector<std::string> ReplicaSet::Poll() {
   for (const auto& p : participant_.graph().Peers()) {
     if (p.Property("hector.role") == role_) present.insert(p.Property("hector.instance"));
   }
-  std::vector<std::string> live;
+  std::vector<ReplicaInfo> live;
   for (const auto& [id, ready] : ready_) {
-    if (ready && present.count(id) != 0) live.push_back(id);
+    if (ready && present.count(id) != 0) live.push_back(load_[id]);
   }
   return live;
 }

@@ -58,7 +58,13 @@ int RunService(int argc, char** argv, const ServiceSpec& spec) {
   CLI::App app{spec.description, "hector-" + spec.role};
   CommonFlags flags;
   std::string instance_name;
+  std::size_t queue_depth = WorkQueue::kDefaultCapacity;
   AddCommonFlags(app, flags);
+  app.add_option("--queue-depth", queue_depth,
+                 "requests waiting to be computed beyond which a request is answered kBusy at once "
+                 "(the client tries another replica)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100000}))
+      ->capture_default_str();
   app.add_option("--instance-name", instance_name,
                  "instance id (default <role>-<host>-<pid>-<start>)");
   if (spec.add_flags) spec.add_flags(app);
@@ -100,7 +106,7 @@ int RunService(int argc, char** argv, const ServiceSpec& spec) {
 
   try {
     Participant participant(ToParticipantOptions(flags, spec.role, instance_id));
-    WorkQueue queue;
+    WorkQueue queue(queue_depth);
     auto servers = spec.make_servers(participant, queue, instance_id);
 #ifdef HECTOR_TEST_HOOKS
     for (auto& s : servers) s->SetTestCrashAfter(test_crash_after);
@@ -109,6 +115,8 @@ int RunService(int argc, char** argv, const ServiceSpec& spec) {
       NodeStatusPublisher status(participant, [&] {
         NodeStatusPublisher::Load load;
         load.load = queue.TakeLoad();
+        load.queued_requests = queue.queued();
+        load.queue_capacity = queue.capacity();
         std::uint64_t points = 0;
         std::int64_t ns = 0;
         for (const auto& s : servers) {
@@ -133,10 +141,10 @@ int RunService(int argc, char** argv, const ServiceSpec& spec) {
       for (const auto& s : servers) {
         const auto& c = s->counters();
         spdlog::info("served: received {} ({} for other replicas, {} filtered), answered {} ({} "
-                     "kShuttingDown), write failures {}",
+                     "kShuttingDown, {} kBusy), write failures {}",
                      c.received.load(), c.dropped_not_addressed.load(),
                      c.dropped_by_filter.load(), c.answered.load(), c.shutting_down.load(),
-                     c.write_failures.load());
+                     c.busy.load(), c.write_failures.load());
       }
       servers.clear();  // readers first, writers after their acknowledgments
     }

@@ -114,6 +114,7 @@ Json J(v1::StatusCode v) {
     HECTOR_ENUM_CASE(kFailed)
     HECTOR_ENUM_CASE(kShuttingDown)
     HECTOR_ENUM_CASE(kTimeout)
+    HECTOR_ENUM_CASE(kBusy)
   }
   return Unknown(static_cast<int>(v));
 }
@@ -258,6 +259,8 @@ Json J(const v1::NodeStatus& s) {
   F(load);
   F(per_point_cost_s);
   F(requests_served);
+  F(queued_requests);
+  F(queue_capacity);
   return j;
 }
 

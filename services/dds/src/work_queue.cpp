@@ -6,20 +6,37 @@
 
 namespace hector::dds {
 
-WorkQueue::WorkQueue() : load_since_(std::chrono::steady_clock::now()), thread_([this] { Run(); }) {}
+WorkQueue::WorkQueue(std::size_t capacity)
+    : capacity_(capacity), load_since_(std::chrono::steady_clock::now()), thread_([this] { Run(); }) {}
 
 WorkQueue::~WorkQueue() { Stop(); }
 
-void WorkQueue::Push(Job job) {
-  std::unique_lock lock(mutex_);
+bool WorkQueue::PushLocked(Job& job, bool bounded, std::unique_lock<std::mutex>& lock) {
   if (stopping_) {
     lock.unlock();
     job(true);  // intake stopped: answer at once
-    return;
+    return true;
   }
+  if (bounded && jobs_.size() >= capacity_) return false;
   jobs_.push_back(std::move(job));
   lock.unlock();
   cv_.notify_one();
+  return true;
+}
+
+void WorkQueue::Push(Job job) {
+  std::unique_lock lock(mutex_);
+  PushLocked(job, false, lock);
+}
+
+bool WorkQueue::TryPush(Job job) {
+  std::unique_lock lock(mutex_);
+  return PushLocked(job, true, lock);
+}
+
+std::size_t WorkQueue::queued() const {
+  std::lock_guard lock(mutex_);
+  return jobs_.size();
 }
 
 void WorkQueue::Stop() {

@@ -20,8 +20,9 @@ enum class StatusCode : std::uint8_t {
   kFailed,
   kShuttingDown,
   kTimeout,
+  kBusy,  // a replica's bounded work queue was full: nothing computed, another replica may serve
 };
-inline constexpr int kStatusCodeCount = 10;
+inline constexpr int kStatusCodeCount = 11;
 
 std::string_view ToString(StatusCode code);
 std::optional<StatusCode> StatusCodeFromString(std::string_view name);

@@ -26,6 +26,8 @@ struct NodeEntry {
   double load = 0.0;
   double per_point_cost_s = 0.0;
   std::uint64_t requests_served = 0;
+  std::uint32_t queued_requests = 0;   // waiting in its work queue (NodeStatus)
+  std::uint32_t queue_capacity = 0;    // the bound beyond which it answers kBusy
   long long started_at_ms = 0;  // the process's start by its host's clock (0 = not announced)
   std::uint64_t heartbeat_seq = 0;  // publications of its NodeStatus so far (1 s period)
 };

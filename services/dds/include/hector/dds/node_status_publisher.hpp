@@ -23,6 +23,8 @@ class NodeStatusPublisher {
     double load = 0.0;
     double per_point_cost_s = 0.0;
     std::uint64_t requests_served = 0;
+    std::uint32_t queued_requests = 0;   // waiting in the work queue now
+    std::uint32_t queue_capacity = 0;    // its bound (0: no work queue)
   };
   NodeStatusPublisher(Participant& participant, std::function<Load()> load,
                       std::chrono::milliseconds period = std::chrono::milliseconds(1000));

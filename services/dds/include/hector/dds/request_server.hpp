@@ -10,9 +10,11 @@
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "hector/common/errors.hpp"
 #include "hector/common/status.hpp"
@@ -20,6 +22,7 @@
 #include "hector/dds/participant.hpp"
 #include "hector/dds/profiles.hpp"
 #include "hector/dds/security.hpp"
+#include "hector/dds/target_filter.hpp"
 #include "hector/dds/work_queue.hpp"
 #include "hector/dds/type_support.hpp"
 
@@ -32,6 +35,7 @@ struct ServerCounters {
   std::atomic<std::uint64_t> dropped_by_filter{0};
   std::atomic<std::uint64_t> answered{0};
   std::atomic<std::uint64_t> shutting_down{0};   // of `answered`, answered kShuttingDown
+  std::atomic<std::uint64_t> busy{0};            // of `answered`, answered kBusy (queue full)
   std::atomic<std::uint64_t> points{0};
   std::atomic<std::uint64_t> write_failures{0};
   std::atomic<std::int64_t> compute_ns{0};
@@ -55,7 +59,9 @@ class ServerBase {
 /// runs the handler on the process's WorkQueue, writes the reply with the request's header and a
 /// status. An exception from the handler becomes a kFailed reply, never a crash; a request whose
 /// relative timeout has passed before it is computed is answered kTimeout; a request drained at
-/// shutdown is answered kShuttingDown.
+/// shutdown is answered kShuttingDown; a request arriving while the bounded WorkQueue is full is
+/// answered kBusy at once, from the listener thread, without being computed (readiness pings are
+/// never refused).
 template <class Request, class RequestPubSub, class Reply, class ReplyPubSub>
 class RequestServer final : public ServerBase {
  public:
@@ -78,8 +84,17 @@ class RequestServer final : public ServerBase {
       throw ConfigError({reply_topic}, "datawriter", kRpcWriterProfile,
                         MustBeCreatedRule(participant_.options(), true));
     }
+    // Only requests addressed to this instance (or to anyone) reach the reader: target_filter.hpp.
+    const std::vector<std::string> params{instance_};
+    filtered_ = participant_.get()->create_contentfilteredtopic(
+        request_topic + "/to/" + instance_, req_topic, "target_instance", params,
+        kTargetFilterClass);
+    if (filtered_ == nullptr) {
+      throw ConfigError({request_topic}, "content filtered topic", instance_,
+                        "Fast DDS must create the target-instance filter");
+    }
     reader_ = participant_.subscriber()->create_datareader_with_profile(
-        req_topic, kRpcReaderProfile, &listener_, fdds::StatusMask::data_available());
+        filtered_, kRpcReaderProfile, &listener_, fdds::StatusMask::data_available());
     if (reader_ == nullptr) {
       throw ConfigError({request_topic}, "datareader", kRpcReaderProfile,
                         MustBeCreatedRule(participant_.options(), false));
@@ -89,6 +104,7 @@ class RequestServer final : public ServerBase {
   ~RequestServer() override {
     reader_->set_listener(nullptr);
     participant_.subscriber()->delete_datareader(reader_);
+    participant_.get()->delete_contentfilteredtopic(filtered_);
     writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 500000000));
     participant_.publisher()->delete_datawriter(writer_);
   }
@@ -127,10 +143,37 @@ class RequestServer final : public ServerBase {
         continue;
       }
       auto received_at = std::chrono::steady_clock::now();
-      queue_.Push([this, request, received_at](bool shutting_down) {
+      auto job = [this, request, received_at](bool shutting_down) {
         Serve(*request, received_at, shutting_down);
-      });
+      };
+      if (IsPing(*request)) {
+        queue_.Push(std::move(job));
+      } else if (!queue_.TryPush(std::move(job))) {
+        AnswerBusy(*request);
+      }
     }
+  }
+
+  static bool IsPing(const Request& request) {
+    if constexpr (requires { request.points(); }) {
+      return request.points().empty();
+    } else {
+      return false;
+    }
+  }
+
+  void AnswerBusy(const Request& request) {
+    Reply reply;
+    reply.header(ToWire(ReplyHeader{FromWire(request.header()), instance_}));
+    reply.status(ToWire(Status{StatusCode::kBusy, "work queue of " + instance_ + " is full (" +
+                                                      std::to_string(queue_.capacity()) +
+                                                      " requests waiting)"}));
+    if (!writer_->write(&reply)) {
+      ++counters_.write_failures;
+      return;
+    }
+    ++counters_.answered;
+    ++counters_.busy;
   }
 
   void Serve(const Request& request, std::chrono::steady_clock::time_point received_at,
@@ -189,6 +232,7 @@ class RequestServer final : public ServerBase {
   Listener listener_;
   ServerCounters counters_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+  eprosima::fastdds::dds::ContentFilteredTopic* filtered_ = nullptr;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
 };
 

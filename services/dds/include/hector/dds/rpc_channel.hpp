@@ -13,6 +13,7 @@
 #include "hector/common/errors.hpp"
 #include "hector/dds/participant.hpp"
 #include "hector/dds/profiles.hpp"
+#include "hector/dds/target_filter.hpp"
 #include "hector/dds/security.hpp"
 #include "hector/dds/type_support.hpp"
 
@@ -32,7 +33,7 @@ class RpcChannel {
     namespace fdds = eprosima::fastdds::dds;
     auto* req = participant_.GetTopic(request_topic, MakeTypeSupport<RequestPubSub>());
     auto* rep = participant_.GetTopic(reply_topic, MakeTypeSupport<ReplyPubSub>());
-    writer_ = participant_.publisher()->create_datawriter_with_profile(req, kRpcWriterProfile);
+    writer_ = CreateRequestWriter(participant_, req);  // no writer-side filtering: target_filter.hpp
     if (writer_ == nullptr) {
       throw ConfigError({request_topic}, "datawriter", kRpcWriterProfile,
                         MustBeCreatedRule(participant_.options(), true));

@@ -11,13 +11,23 @@ namespace hector::dds {
 
 /// The one compute thread of a service process (parallelism comes from replicas). Listener
 /// callbacks only enqueue; jobs run in order. A job receives `shutting_down` = true when it is
-/// drained after Stop() so it can answer kShuttingDown instead of computing.
+/// drained after Stop() so it can answer kShuttingDown instead of computing. The queue is
+/// bounded: TryPush refuses a job when `capacity` jobs already wait (the one running does not
+/// count), so a server answers kBusy at once instead of letting its backlog grow without limit.
 class WorkQueue {
  public:
   using Job = std::function<void(bool shutting_down)>;
-  WorkQueue();
+  static constexpr std::size_t kDefaultCapacity = 128;
+  explicit WorkQueue(std::size_t capacity = kDefaultCapacity);
   ~WorkQueue();
+  /// Queues `job` whatever the backlog (readiness pings: tiny, bounded by the clients' ping rate).
   void Push(Job job);
+  /// Queues `job` unless `capacity` jobs already wait; false = refused (the caller answers busy).
+  /// After Stop() it runs the job at once with shutting_down = true and returns true.
+  bool TryPush(Job job);
+  std::size_t capacity() const { return capacity_; }
+  /// Jobs waiting now (not counting the one running).
+  std::size_t queued() const;
   /// Stops intake, answers every queued job with shutting_down = true, joins the thread.
   void Stop();
   /// Busy fraction since the previous call (0..1), for NodeStatus.load.
@@ -26,7 +36,9 @@ class WorkQueue {
 
  private:
   void Run();
-  std::mutex mutex_;
+  bool PushLocked(Job& job, bool bounded, std::unique_lock<std::mutex>& lock);
+  std::size_t capacity_;
+  mutable std::mutex mutex_;
   std::condition_variable cv_;
   std::deque<Job> jobs_;
   bool stopping_ = false;
