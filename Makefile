@@ -4,7 +4,7 @@ PRESET ?= dev
 BUILD_DIR := build
 CTEST_ARGS ?=
 
-.PHONY: deps build test demo lint clean package fuzz
+.PHONY: deps build test demo lint clean package fuzz soak
 
 deps:
 	./deploy/install-deps.sh
@@ -34,6 +34,19 @@ lint:
 FUZZ_SECONDS ?= 60
 fuzz:
 	FUZZ_SECONDS=$(FUZZ_SECONDS) ./tests/fuzz/run_fuzz.sh
+
+# The soak (issue 17 item 5, tests/soak/soak.cpp): SOAK_JOBS jobs (missions, sweeps, charts) through 2
+# replicas of each service and the orchestrator on loopback (DDS domain 95), replicas and the
+# orchestrator SIGKILLed and restarted at random (SOAK_SEED; 0 = a random seed, printed); every
+# result must equal the in-process one, and nothing may be left afterwards. SOAK_SECONDS bounds the
+# whole run; `timeout` backs the soak's own bound up. Not part of make test.
+SOAK_JOBS ?= 200
+SOAK_SECONDS ?= 1500
+SOAK_SEED ?= 0
+SOAK_ARGS ?=
+soak: build
+	timeout --signal=TERM --kill-after=30 $$(( $(SOAK_SECONDS) + 120 )) \
+	  $(BUILD_DIR)/bin/hector-soak --jobs $(SOAK_JOBS) --seconds $(SOAK_SECONDS) --seed $(SOAK_SEED) $(SOAK_ARGS)
 
 clean:
 	rm -rf $(BUILD_DIR) build-asan build-tsan build-release build-fuzz

@@ -99,6 +99,14 @@ hector_target_warnings(hector-job-bench)
 add_dependencies(hector-job-bench hector hector-trim hector-engine hector-emissions hector-orchestrator)
 endif()
 
+# The soak (issue 17 item 5): jobs through the job server while replicas and the orchestrator are
+# killed and restarted. Run by `make soak` (tests/soak/soak.cpp), never a ctest.
+add_executable(hector-soak soak/soak.cpp)
+target_link_libraries(hector-soak PRIVATE hector_test_support hector_job_client hector_mission_job
+                      hector_result_json)
+hector_target_warnings(hector-soak)
+add_dependencies(hector-soak hector-trim hector-engine hector-emissions hector-orchestrator)
+
 # Multi-host (issue 16): three network namespaces on a bridge, multicast blocked, a launch document
 # over them, the PATM from host 2, the engine killed and restarted, everything stopped and clean.
 # Root only (CI runs as root); the fixture removes namespaces a killed run left.
