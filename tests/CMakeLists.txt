@@ -97,6 +97,12 @@ add_executable(hector-job-bench bench/job_bench.cpp)
 target_link_libraries(hector-job-bench PRIVATE hector_test_support hector_job_client hector_mission_job)
 hector_target_warnings(hector-job-bench)
 add_dependencies(hector-job-bench hector hector-trim hector-engine hector-emissions hector-orchestrator)
+# A replica SIGKILLed and restarted under its instance name, seen from a RequestClient (what the
+# soak found; docs/benchmarks.md "Soak with kills").
+add_executable(hector-restart-repro soak/restart_repro.cpp)
+target_link_libraries(hector-restart-repro PRIVATE hector_test_support hector_dds)
+hector_target_warnings(hector-restart-repro)
+add_dependencies(hector-restart-repro hector-test-echo)
 endif()
 
 # The soak (issue 17 item 5): jobs through the job server while replicas and the orchestrator are
