@@ -96,6 +96,8 @@ struct Options {
   double job_limit_s = 600.0;
   bool chaos = true;
   bool keep = false;
+  bool fresh_names = false;  // a restarted replica gets a new --instance-name (<name>-r<n>)
+  std::vector<std::string> only;  // document names to submit (empty: the whole mix)
 };
 
 /// One distinct document with its run options: what a job submits, and its in-process reference.
@@ -275,7 +277,8 @@ struct Managed {
 
 class Fleet {
  public:
-  Fleet(const Options& o, std::string ns, std::string dir) : ns_(std::move(ns)), dir_(std::move(dir)) {
+  Fleet(const Options& o, std::string ns, std::string dir)
+      : ns_(std::move(ns)), dir_(std::move(dir)), fresh_names_(o.fresh_names) {
     fs::create_directories(dir_ + "/logs");
     fs::create_directories(dir_ + "/work");
     const std::string domain = std::to_string(o.domain);
@@ -299,6 +302,10 @@ class Fleet {
   }
 
   void Start(Managed& m) {
+    if (fresh_names_ && m.role != "orchestrator" && m.starts > 0) {
+      const auto it = std::find(m.argv.begin(), m.argv.end(), "--instance-name");
+      *(it + 1) = "soak-" + m.name + "-r" + std::to_string(m.starts);
+    }
     test::SpawnOptions so;
     m.log = dir_ + "/logs/" + m.name + "-" + std::to_string(m.starts) + ".log";
     so.stderr_path = m.log;
@@ -340,6 +347,7 @@ class Fleet {
  private:
   std::string ns_;
   std::string dir_;
+  bool fresh_names_ = false;
   std::vector<Managed> procs_;
 };
 
@@ -625,6 +633,10 @@ int Main(int argc, char** argv) {
   bool no_chaos = false;
   app.add_flag("--no-chaos", no_chaos, "kill nothing (a baseline)");
   app.add_flag("--keep", o.keep, "keep the temp directory (logs, store) even when every check passed");
+  app.add_flag("--fresh-names", o.fresh_names,
+               "restart a killed replica under a new --instance-name (default: its own name, as systemd does)");
+  app.add_option("--only", o.only, "submit only these documents (e.g. lem/sequential; default: the whole mix)")
+      ->delimiter(',');
   CLI11_PARSE(app, argc, argv);
   o.chaos = !no_chaos;
   if (o.kill_min_s <= 0 || o.kill_max_s < o.kill_min_s || o.restart_min_s < 0 || o.restart_max_s < o.restart_min_s) {
@@ -698,6 +710,20 @@ int Main(int argc, char** argv) {
   std::vector<std::string> failures;  // every failed check, one line each
   // The references: each document used, in process.
   auto docs = Documents(dir);
+  if (!o.only.empty()) {
+    for (const auto& name : o.only) {
+      if (std::none_of(docs.begin(), docs.end(), [&](const Document& d) { return d.name == name; })) {
+        std::string names;
+        for (const auto& d : docs) names += " " + d.name;
+        std::fprintf(stderr, "hector-soak: --only %s: no such document (one of:%s)\n", name.c_str(), names.c_str());
+        std::filesystem::remove_all(dir);
+        return 2;
+      }
+    }
+    for (auto& d : docs) {
+      if (std::find(o.only.begin(), o.only.end(), d.name) == o.only.end()) d.weight = 0;
+    }
+  }
   {
     std::set<const Document*> used;  // the references of the documents the jobs submit
     const auto deck = MakeDeck(docs, o.seed);
