@@ -271,7 +271,6 @@ struct Managed {
   test::ChildProcess child;
   int starts = 0;
   bool down = false;  // killed by the chaos, waiting for its restart
-  std::vector<pid_t> pids;
   std::string log;    // the current incarnation's log
 };
 
@@ -311,7 +310,6 @@ class Fleet {
     so.stderr_path = m.log;
     so.working_dir = dir_ + "/work";
     m.child = test::ChildProcess::Spawn(m.argv, so);
-    m.pids.push_back(m.child.pid());
     ++m.starts;
     m.down = false;
     Event("start " + m.name + " pid " + std::to_string(m.child.pid()) + " (start " + std::to_string(m.starts) + ")");
@@ -424,8 +422,6 @@ class Jobs {
   }
   ~Jobs() { Join(); }
 
-  const std::vector<Document*>& deck() const { return deck_; }
-
   void Start() {
     for (auto& c : clients_) {
       workers_.emplace_back([this, client = c.get()] { Work(*client); });
@@ -455,6 +451,10 @@ class Jobs {
       } catch (const std::exception& e) {
         r.outcome = "failed";
         r.reason = std::string("the soak's client: ") + e.what();
+      }
+      if (r.outcome == "unfinished" && r.reason.empty()) {
+        r.reason = g_wall_bound_hit ? "the wall bound stopped the soak before the job ended"
+                                    : "a signal stopped the soak before the job ended";
       }
       Event("job " + std::to_string(i) + " " + r.doc->name + " " + r.job + " " + r.outcome + " after " +
             std::to_string(r.seconds) + " s" + (r.reason.empty() ? "" : ": " + r.reason));
