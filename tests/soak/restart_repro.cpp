@@ -4,9 +4,9 @@
 // another), requests until 15 s. Prints every request slower than 1 s or not kOk, the client's
 // counters and the latency maximum.
 // Usage: hector-restart-repro [--domain-id 96] [--restart-ms 500] [--new-name] [--delay-ms 50]
-#include <CLI/CLI.hpp>
 #include <signal.h>
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <deque>
@@ -45,11 +45,11 @@ int Main(int argc, char** argv) {
     test::SpawnOptions o;
     o.stderr_path = dir + "/" + name + ".log";
     o.working_dir = dir;
-    return test::ChildProcess::Spawn({test::BinPath("hector-test-echo"), "--domain-id", std::to_string(domain),
-                                      "--namespace", ns, "--instance-name", name, "--test-delay-ms",
-                                      std::to_string(name == "echo-b" ? b_delay_ms : delay_ms),
-                                      "--log-level", "warn"},
-                                     o);
+    return test::ChildProcess::Spawn(
+        {test::BinPath("hector-test-echo"), "--domain-id", std::to_string(domain), "--namespace",
+         ns, "--instance-name", name, "--test-delay-ms",
+         std::to_string(name == "echo-b" ? b_delay_ms : delay_ms), "--log-level", "warn"},
+        o);
   };
   auto a = start("echo-a");
   auto b = start("echo-b");
@@ -80,7 +80,9 @@ int Main(int argc, char** argv) {
   Clock::time_point killed_at;
   int n = 0, bad = 0, slow = 0;
   double max_s = 0;
-  auto ms = [&](Clock::time_point t) { return std::chrono::duration<double, std::milli>(t - t0).count(); };
+  auto ms = [&](Clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(t - t0).count();
+  };
   while (Clock::now() - t0 < 15s || !inflight.empty()) {
     while (inflight.size() < 8 && Clock::now() - t0 < 15s) {
       v1::TrimRequest r;
@@ -96,9 +98,11 @@ int Main(int argc, char** argv) {
       ++n;
       if (!r.status.ok() || took > 1.0) {
         (r.status.ok() ? slow : bad) += 1;
-        std::printf("t=%7.0f ms request %llu: %s after %.2f s, %u attempt(s), answered by '%s': %s\n", ms(s.at),
-                    static_cast<unsigned long long>(r.request_id), std::string(ToString(r.status.code)).c_str(), took,
-                    r.attempts, r.server_instance.c_str(), r.status.message.c_str());
+        std::printf(
+            "t=%7.0f ms request %llu: %s after %.2f s, %u attempt(s), answered by '%s': %s\n",
+            ms(s.at), static_cast<unsigned long long>(r.request_id),
+            std::string(ToString(r.status.code)).c_str(), took, r.attempts,
+            r.server_instance.c_str(), r.status.message.c_str());
       }
       inflight.pop_front();
     }
@@ -118,12 +122,15 @@ int Main(int argc, char** argv) {
     }
   }
   const auto c = client.counters();
-  std::printf("requests %d: not ok %d, ok but > 1 s %d, max %.2f s; client: sent %llu, resent %llu, timed out %llu, "
-              "failed %llu, pings %llu; answered by",
-              n, bad, slow, max_s, static_cast<unsigned long long>(c.sent), static_cast<unsigned long long>(c.resent),
-              static_cast<unsigned long long>(c.timed_out), static_cast<unsigned long long>(c.failed),
-              static_cast<unsigned long long>(c.pings));
-  for (const auto& [k, v] : c.answered_per_replica) std::printf(" %s=%llu", k.c_str(), static_cast<unsigned long long>(v));
+  std::printf(
+      "requests %d: not ok %d, ok but > 1 s %d, max %.2f s; client: sent %llu, resent %llu, timed "
+      "out %llu, "
+      "failed %llu, pings %llu; answered by",
+      n, bad, slow, max_s, static_cast<unsigned long long>(c.sent),
+      static_cast<unsigned long long>(c.resent), static_cast<unsigned long long>(c.timed_out),
+      static_cast<unsigned long long>(c.failed), static_cast<unsigned long long>(c.pings));
+  for (const auto& [k, v] : c.answered_per_replica)
+    std::printf(" %s=%llu", k.c_str(), static_cast<unsigned long long>(v));
   std::printf("\n");
   std::filesystem::remove_all(dir);
   return 0;

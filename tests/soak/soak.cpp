@@ -10,24 +10,24 @@
 // orchestrator, and restarts it after a short delay (the orchestrator on the same --state-dir).
 // Every job must end succeeded with a result equal, bit for bit once the provenance (job id,
 // instances, wall times, request counters) is cleared, to the in-process result of the same
-// bundle (what `hector run|sweep|performance|payload-range --in-process` computes). At the end every
-// process gets SIGTERM and must exit 0; then no process of the namespace, no new /dev/shm entry
-// and no temp directory may be left. Prints jobs, kills, restarts, retries, p50/p99 job time.
+// bundle (what `hector run|sweep|performance|payload-range --in-process` computes). At the end
+// every process gets SIGTERM and must exit 0; then no process of the namespace, no new /dev/shm
+// entry and no temp directory may be left. Prints jobs, kills, restarts, retries, p50/p99 job time.
 //
 // Exit 0 when every check passed, 1 when one failed (each named on stderr), 2 on a usage error,
 // 3 when the wall bound (--seconds) cut the run short, 130/143 on SIGINT/SIGTERM.
-#include <CLI/CLI.hpp>
 #include <signal.h>
 #include <sys/types.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -96,7 +96,7 @@ struct Options {
   double job_limit_s = 600.0;
   bool chaos = true;
   bool keep = false;
-  bool fresh_names = false;  // a restarted replica gets a new --instance-name (<name>-r<n>)
+  bool fresh_names = false;       // a restarted replica gets a new --instance-name (<name>-r<n>)
   std::vector<std::string> only;  // document names to submit (empty: the whole mix)
 };
 
@@ -106,11 +106,11 @@ struct Document {
   std::string group;  // mission | sweep | chart
   std::string path;
   std::string schedule = "sequential";
-  int weight = 1;     // share of the jobs
-  std::string bundle;           // serialized hector.doc.MissionBundle
+  int weight = 1;      // share of the jobs
+  std::string bundle;  // serialized hector.doc.MissionBundle
   doc::MissionBundle bundle_msg;
-  std::string reference;        // canonical result bytes (provenance cleared)
-  double reference_s = 0.0;     // in-process wall time
+  std::string reference;     // canonical result bytes (provenance cleared)
+  double reference_s = 0.0;  // in-process wall time
 };
 
 /// A 4-point sweep of PATM (2 payloads x 2 ISA deviations) for the soak's temp directory.
@@ -123,7 +123,9 @@ std::string SweepText(const std::string& mission_path) {
          "  version: 1\n"
          "  provenance { source: \"assumed\" notes: \"a reduced patm-sweep for the soak\" }\n"
          "}\n"
-         "mission: \"" + mission_path + "\"\n"
+         "mission: \"" +
+         mission_path +
+         "\"\n"
          "axes { name: \"payload_kg\" values: [0, 80] }\n"
          "axes { name: \"isa_dev_K\" values: [-10, 20] }\n"
          "concurrency: 4\n";
@@ -132,7 +134,8 @@ std::string SweepText(const std::string& mission_path) {
 std::vector<Document> Documents(const std::string& dir) {
   const std::string sweep = dir + "/soak-sweep.textproto";
   std::ofstream(sweep) << SweepText(test::SourcePath("data/missions/patm.textproto"));
-  auto d = [](std::string name, std::string group, std::string path, std::string schedule, int weight) {
+  auto d = [](std::string name, std::string group, std::string path, std::string schedule,
+              int weight) {
     Document x;
     x.name = std::move(name);
     x.group = std::move(group);
@@ -151,10 +154,12 @@ std::vector<Document> Documents(const std::string& dir) {
       d("sweep4/sequential", "sweep", sweep, "sequential", 1),
       d("sweep4/parallel", "sweep", sweep, "parallel", 1),
       d("performance/small", "chart", src("tests/run/data/small_study.textproto"), "sequential", 3),
-      d("performance/bo105", "chart", src("data/studies/bo105-performance.textproto"), "sequential", 1),
-      d("payload-range/small", "chart", src("tests/run/data/small_payload_range.textproto"), "sequential", 2),
-      d("payload-range/flight-manual", "chart", src("data/studies/bo105-payload-range-flight-manual.textproto"),
-        "sequential", 1),
+      d("performance/bo105", "chart", src("data/studies/bo105-performance.textproto"), "sequential",
+        1),
+      d("payload-range/small", "chart", src("tests/run/data/small_payload_range.textproto"),
+        "sequential", 2),
+      d("payload-range/flight-manual", "chart",
+        src("data/studies/bo105-payload-range-flight-manual.textproto"), "sequential", 1),
   };
 }
 
@@ -194,8 +199,10 @@ std::string InProcessResult(const doc::MissionBundle& bundle) {
     auto trim = job::MakeInProcessTrimPort(study.aircraft, study.aircraft_ref);
     auto engine = job::MakeInProcessEnginePort(study.engine, study.engine_ref);
     std::unique_ptr<ports::InProcessEmissionsPort> emissions;
-    if (study.needs_emissions) emissions = job::MakeInProcessEmissionsPort(study.combustors, study.combustor_refs);
-    return job::SerializeStudyResult(job::RunStudy(study, {trim.get(), engine.get(), emissions.get()}));
+    if (study.needs_emissions)
+      emissions = job::MakeInProcessEmissionsPort(study.combustors, study.combustor_refs);
+    return job::SerializeStudyResult(
+        job::RunStudy(study, {trim.get(), engine.get(), emissions.get()}));
   }
   auto j = job::LoadJob(bundle);
   auto ports = job::MakeInProcessPorts(j);
@@ -224,7 +231,8 @@ void Differences(const nlohmann::json& a, const nlohmann::json& b, const std::st
     }
   } else if (a.is_array()) {
     if (a.size() != b.size()) {
-      out.push_back(path + ": " + std::to_string(a.size()) + " vs " + std::to_string(b.size()) + " elements");
+      out.push_back(path + ": " + std::to_string(a.size()) + " vs " + std::to_string(b.size()) +
+                    " elements");
       return;
     }
     for (std::size_t i = 0; i < a.size() && out.size() < limit; ++i) {
@@ -241,7 +249,8 @@ std::string DescribeMismatch(const Document& d, const std::string& job_bytes) {
     const auto b = nlohmann::json::parse(results::JobResultJson(d.bundle_msg, job_bytes));
     std::vector<std::string> diffs;
     Differences(a, b, "", diffs, 5);
-    if (diffs.empty()) return "the result bytes differ outside the JSON document (no JSON difference)";
+    if (diffs.empty())
+      return "the result bytes differ outside the JSON document (no JSON difference)";
     std::string s;
     for (const auto& x : diffs) s += (s.empty() ? "" : "; ") + x;
     return s;
@@ -256,7 +265,8 @@ std::ofstream g_events;
 
 void Event(const std::string& what) {
   const auto now = std::chrono::system_clock::now();
-  const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count();
+  const auto ms =
+      std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count();
   std::lock_guard lock(g_events_mutex);
   if (g_events) g_events << IsoUtc(ms) << " " << what << "\n" << std::flush;
 }
@@ -286,16 +296,35 @@ class Fleet {
         Managed m;
         m.role = role;
         m.name = std::string(role) + "-" + std::to_string(i);
-        m.argv = {test::BinPath(std::string("hector-") + role), "--domain-id", domain, "--namespace", ns_,
-                  "--instance-name", "soak-" + m.name, "--log-level", "warn"};
+        m.argv = {test::BinPath(std::string("hector-") + role),
+                  "--domain-id",
+                  domain,
+                  "--namespace",
+                  ns_,
+                  "--instance-name",
+                  "soak-" + m.name,
+                  "--log-level",
+                  "warn"};
         procs_.push_back(std::move(m));
       }
     }
     Managed orch;
     orch.role = orch.name = "orchestrator";
-    orch.argv = {test::BinPath("hector-orchestrator"), "--domain-id", domain, "--namespace", ns_,
-                 "--instance-name", "soak-orchestrator", "--state-dir", dir_ + "/state", "--log-level", "info",
-                 "--max-queued", "0", "--max-concurrent-jobs", std::to_string(o.concurrent_jobs)};
+    orch.argv = {test::BinPath("hector-orchestrator"),
+                 "--domain-id",
+                 domain,
+                 "--namespace",
+                 ns_,
+                 "--instance-name",
+                 "soak-orchestrator",
+                 "--state-dir",
+                 dir_ + "/state",
+                 "--log-level",
+                 "info",
+                 "--max-queued",
+                 "0",
+                 "--max-concurrent-jobs",
+                 std::to_string(o.concurrent_jobs)};
     procs_.push_back(std::move(orch));
     for (auto& m : procs_) Start(m);
   }
@@ -312,7 +341,8 @@ class Fleet {
     m.child = test::ChildProcess::Spawn(m.argv, so);
     ++m.starts;
     m.down = false;
-    Event("start " + m.name + " pid " + std::to_string(m.child.pid()) + " (start " + std::to_string(m.starts) + ")");
+    Event("start " + m.name + " pid " + std::to_string(m.child.pid()) + " (start " +
+          std::to_string(m.starts) + ")");
     std::lock_guard lock(g_groups_mutex);
     g_groups.insert(m.child.pid());
   }
@@ -337,7 +367,8 @@ class Fleet {
     std::vector<std::string> out;
     for (const auto& m : procs_) {
       if (m.name != name) continue;
-      for (int i = 0; i < m.starts; ++i) out.push_back(dir_ + "/logs/" + m.name + "-" + std::to_string(i) + ".log");
+      for (int i = 0; i < m.starts; ++i)
+        out.push_back(dir_ + "/logs/" + m.name + "-" + std::to_string(i) + ".log");
     }
     return out;
   }
@@ -375,7 +406,6 @@ std::string Tail(const std::string& path, std::size_t lines) {
   return out;
 }
 
-
 /// Pids of live processes whose command line names the namespace (the soak's children).
 std::vector<pid_t> ProcessesOf(const std::string& ns) {
   std::vector<pid_t> out;
@@ -394,7 +424,8 @@ std::vector<pid_t> ProcessesOf(const std::string& ns) {
 std::set<std::string> ShmEntries() {
   std::set<std::string> s;
   std::error_code ec;
-  for (const auto& e : fs::directory_iterator("/dev/shm", ec)) s.insert(e.path().filename().string());
+  for (const auto& e : fs::directory_iterator("/dev/shm", ec))
+    s.insert(e.path().filename().string());
   return s;
 }
 
@@ -407,10 +438,10 @@ struct JobRecord {
   std::string job;
   std::string outcome = "not run";  // succeeded | failed | mismatched | unfinished
   std::string reason;
-  double seconds = 0.0;             // submit -> terminal state seen
-  double run_seconds = 0.0;         // the orchestrator's started -> finished (its last run)
+  double seconds = 0.0;      // submit -> terminal state seen
+  double run_seconds = 0.0;  // the orchestrator's started -> finished (its last run)
   int submit_retries = 0, watch_retries = 0, fetch_retries = 0;
-  double resent_requests = 0.0;     // the orchestrator's service requests re-sent (final run)
+  double resent_requests = 0.0;  // the orchestrator's service requests re-sent (final run)
 };
 
 class Jobs {
@@ -418,7 +449,8 @@ class Jobs {
   Jobs(dds::Participant& participant, const Options& o, std::vector<Document>& docs)
       : options_(o), deck_(MakeDeck(docs, o.seed)) {
     records_.resize(static_cast<std::size_t>(o.jobs));
-    for (int i = 0; i < o.in_flight; ++i) clients_.push_back(std::make_unique<client::JobClient>(participant));
+    for (int i = 0; i < o.in_flight; ++i)
+      clients_.push_back(std::make_unique<client::JobClient>(participant));
   }
   ~Jobs() { Join(); }
 
@@ -456,11 +488,12 @@ class Jobs {
         r.reason = g_wall_bound_hit ? "the wall bound stopped the soak before the job ended"
                                     : "a signal stopped the soak before the job ended";
       }
-      Event("job " + std::to_string(i) + " " + r.doc->name + " " + r.job + " " + r.outcome + " after " +
-            std::to_string(r.seconds) + " s" + (r.reason.empty() ? "" : ": " + r.reason));
+      Event("job " + std::to_string(i) + " " + r.doc->name + " " + r.job + " " + r.outcome +
+            " after " + std::to_string(r.seconds) + " s" +
+            (r.reason.empty() ? "" : ": " + r.reason));
       if (r.outcome != "succeeded") {
-        std::fprintf(stderr, "hector-soak: job %d (%s) %s: %s %s\n", i, r.doc->name.c_str(), r.job.c_str(),
-                     r.outcome.c_str(), r.reason.c_str());
+        std::fprintf(stderr, "hector-soak: job %d (%s) %s: %s %s\n", i, r.doc->name.c_str(),
+                     r.job.c_str(), r.outcome.c_str(), r.reason.c_str());
       }
       ++finished_;
     }
@@ -472,7 +505,8 @@ class Jobs {
 
   void Run(client::JobClient& client, JobRecord& r) {
     const auto t0 = Clock::now();
-    const auto deadline = t0 + std::chrono::milliseconds(static_cast<long>(options_.job_limit_s * 1000));
+    const auto deadline =
+        t0 + std::chrono::milliseconds(static_cast<long>(options_.job_limit_s * 1000));
     const std::string submission = RandomUuid();
     r.outcome = "unfinished";
     // Submit: a lost reply (the orchestrator killed after it stored the job) is answered "already
@@ -500,13 +534,16 @@ class Jobs {
     client::JobStatus end;
     for (;;) {
       if (g_stop) return;
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+      const auto left =
+          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
       if (left.count() <= 0) {
-        r.reason = "not finished within the job limit (" + std::to_string(static_cast<int>(options_.job_limit_s)) + " s)";
+        r.reason = "not finished within the job limit (" +
+                   std::to_string(static_cast<int>(options_.job_limit_s)) + " s)";
         return;
       }
       try {
-        end = client.Watch(r.job, {}, [] { return g_stop.load(); }, left);
+        end = client.Watch(
+            r.job, {}, [] { return g_stop.load(); }, left);
         if (end.terminal()) break;
       } catch (const client::JobError& e) {
         const std::string what = e.what();
@@ -525,7 +562,8 @@ class Jobs {
     }
     if (end.state != "succeeded") {
       r.outcome = "failed";
-      r.reason = "ended " + end.state + (end.failure.empty() ? "" : " (" + end.failure + ")") + ": " + end.message;
+      r.reason = "ended " + end.state + (end.failure.empty() ? "" : " (" + end.failure + ")") +
+                 ": " + end.message;
       return;
     }
     std::string bytes;
@@ -607,41 +645,63 @@ struct Chaos {
 
 int Main(int argc, char** argv) {
   Options o;
-  CLI::App app{"hector soak: jobs through the job server while replicas and the orchestrator are killed "
-               "(issue 17 item 5)"};
-  app.add_option("--jobs", o.jobs, "jobs to submit")->check(CLI::Range(1, 100000))->capture_default_str();
-  app.add_option("--seconds", o.seconds, "wall bound of the whole run (s); past it the run stops and fails")
+  CLI::App app{
+      "hector soak: jobs through the job server while replicas and the orchestrator are killed "
+      "(issue 17 item 5)"};
+  app.add_option("--jobs", o.jobs, "jobs to submit")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  app.add_option("--seconds", o.seconds,
+                 "wall bound of the whole run (s); past it the run stops and fails")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--seed", o.seed, "chaos and job-mix seed (0: a random one, printed)")->capture_default_str();
-  app.add_option("--domain-id", o.domain, "DDS domain")->check(CLI::Range(1, 99))->capture_default_str();
-  app.add_option("--replicas", o.replicas, "replicas of each service")->check(CLI::Range(1, 8))->capture_default_str();
+  app.add_option("--seed", o.seed, "chaos and job-mix seed (0: a random one, printed)")
+      ->capture_default_str();
+  app.add_option("--domain-id", o.domain, "DDS domain")
+      ->check(CLI::Range(1, 99))
+      ->capture_default_str();
+  app.add_option("--replicas", o.replicas, "replicas of each service")
+      ->check(CLI::Range(1, 8))
+      ->capture_default_str();
   app.add_option("--in-flight", o.in_flight, "jobs submitted and not finished at once")
       ->check(CLI::Range(1, 32))
       ->capture_default_str();
-  app.add_option("--max-concurrent-jobs", o.concurrent_jobs, "the orchestrator's --max-concurrent-jobs")
+  app.add_option("--max-concurrent-jobs", o.concurrent_jobs,
+                 "the orchestrator's --max-concurrent-jobs")
       ->check(CLI::Range(1, 16))
       ->capture_default_str();
-  app.add_option("--kill-min-s", o.kill_min_s, "shortest interval between kills (s)")->capture_default_str();
-  app.add_option("--kill-max-s", o.kill_max_s, "longest interval between kills (s)")->capture_default_str();
-  app.add_option("--restart-min-s", o.restart_min_s, "shortest delay before a restart (s)")->capture_default_str();
-  app.add_option("--restart-max-s", o.restart_max_s, "longest delay before a restart (s)")->capture_default_str();
-  app.add_option("--orchestrator-share", o.orchestrator_share, "share of the kills that hit the orchestrator")
+  app.add_option("--kill-min-s", o.kill_min_s, "shortest interval between kills (s)")
+      ->capture_default_str();
+  app.add_option("--kill-max-s", o.kill_max_s, "longest interval between kills (s)")
+      ->capture_default_str();
+  app.add_option("--restart-min-s", o.restart_min_s, "shortest delay before a restart (s)")
+      ->capture_default_str();
+  app.add_option("--restart-max-s", o.restart_max_s, "longest delay before a restart (s)")
+      ->capture_default_str();
+  app.add_option("--orchestrator-share", o.orchestrator_share,
+                 "share of the kills that hit the orchestrator")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
-  app.add_option("--job-limit-s", o.job_limit_s, "one job's bound, submit to result (s)")->capture_default_str();
+  app.add_option("--job-limit-s", o.job_limit_s, "one job's bound, submit to result (s)")
+      ->capture_default_str();
   bool no_chaos = false;
   app.add_flag("--no-chaos", no_chaos, "kill nothing (a baseline)");
-  app.add_flag("--keep", o.keep, "keep the temp directory (logs, store) even when every check passed");
+  app.add_flag("--keep", o.keep,
+               "keep the temp directory (logs, store) even when every check passed");
   app.add_flag("--fresh-names", o.fresh_names,
-               "restart a killed replica under a new --instance-name (default: its own name, as systemd does)");
-  app.add_option("--only", o.only, "submit only these documents (e.g. lem/sequential; default: the whole mix)")
+               "restart a killed replica under a new --instance-name (default: its own name, as "
+               "systemd does)");
+  app.add_option("--only", o.only,
+                 "submit only these documents (e.g. lem/sequential; default: the whole mix)")
       ->delimiter(',');
   CLI11_PARSE(app, argc, argv);
   o.chaos = !no_chaos;
-  if (o.kill_min_s <= 0 || o.kill_max_s < o.kill_min_s || o.restart_min_s < 0 || o.restart_max_s < o.restart_min_s) {
-    std::fprintf(stderr, "hector-soak: --kill-min-s/--kill-max-s and --restart-min-s/--restart-max-s must be "
-                         "0 < min <= max (restart delays may be 0)\n");
+  if (o.kill_min_s <= 0 || o.kill_max_s < o.kill_min_s || o.restart_min_s < 0 ||
+      o.restart_max_s < o.restart_min_s) {
+    std::fprintf(
+        stderr,
+        "hector-soak: --kill-min-s/--kill-max-s and --restart-min-s/--restart-max-s must be "
+        "0 < min <= max (restart delays may be 0)\n");
     return 2;
   }
   if (o.seed == 0) o.seed = std::random_device{}() | 1u;
@@ -675,7 +735,8 @@ int Main(int argc, char** argv) {
     g_stop = true;
     std::fprintf(stderr, "hector-soak: the wall bound of %.0f s is reached: stopping\n", o.seconds);
     if (done_cv.wait_for(lock, 90s, [&] { return all_done; })) return;
-    std::fprintf(stderr, "hector-soak: the stop hangs 90 s after the wall bound: SIGKILL of every child\n");
+    std::fprintf(stderr,
+                 "hector-soak: the stop hangs 90 s after the wall bound: SIGKILL of every child\n");
     KillAllGroups();
     std::_Exit(3);
   });
@@ -699,10 +760,12 @@ int Main(int argc, char** argv) {
   const std::string dir = test::MakeTempDir();
   std::random_device rd;
   const std::string ns = "soak-" + std::to_string(getpid()) + "-" + std::to_string(rd() % 1000000);
-  std::printf("hector-soak: seed %llu, domain %d, namespace %s, %d replica(s) per service, %d job(s), %d in "
-              "flight, orchestrator --max-concurrent-jobs %d, chaos %s, wall bound %.0f s\n",
-              static_cast<unsigned long long>(o.seed), o.domain, ns.c_str(), o.replicas, o.jobs, o.in_flight,
-              o.concurrent_jobs, o.chaos ? "on" : "off", o.seconds);
+  std::printf(
+      "hector-soak: seed %llu, domain %d, namespace %s, %d replica(s) per service, %d job(s), %d "
+      "in "
+      "flight, orchestrator --max-concurrent-jobs %d, chaos %s, wall bound %.0f s\n",
+      static_cast<unsigned long long>(o.seed), o.domain, ns.c_str(), o.replicas, o.jobs,
+      o.in_flight, o.concurrent_jobs, o.chaos ? "on" : "off", o.seconds);
   std::printf("hector-soak: temp directory %s (events.log: the timeline)\n", dir.c_str());
   g_events.open(dir + "/events.log");
   std::fflush(stdout);
@@ -712,10 +775,12 @@ int Main(int argc, char** argv) {
   auto docs = Documents(dir);
   if (!o.only.empty()) {
     for (const auto& name : o.only) {
-      if (std::none_of(docs.begin(), docs.end(), [&](const Document& d) { return d.name == name; })) {
+      if (std::none_of(docs.begin(), docs.end(),
+                       [&](const Document& d) { return d.name == name; })) {
         std::string names;
         for (const auto& d : docs) names += " " + d.name;
-        std::fprintf(stderr, "hector-soak: --only %s: no such document (one of:%s)\n", name.c_str(), names.c_str());
+        std::fprintf(stderr, "hector-soak: --only %s: no such document (one of:%s)\n", name.c_str(),
+                     names.c_str());
         std::filesystem::remove_all(dir);
         return 2;
       }
@@ -727,7 +792,8 @@ int Main(int argc, char** argv) {
   {
     std::set<const Document*> used;  // the references of the documents the jobs submit
     const auto deck = MakeDeck(docs, o.seed);
-    for (int i = 0; i < o.jobs && i < static_cast<int>(deck.size()); ++i) used.insert(deck[static_cast<std::size_t>(i)]);
+    for (int i = 0; i < o.jobs && i < static_cast<int>(deck.size()); ++i)
+      used.insert(deck[static_cast<std::size_t>(i)]);
     for (auto& d : docs) {
       if (!used.count(&d)) continue;
       job::RunSettings s;
@@ -755,7 +821,8 @@ int Main(int argc, char** argv) {
     dds::CommonFlags flags;
     flags.domain_id = o.domain;
     flags.namespace_name = ns;
-    dds::Participant participant(dds::ToParticipantOptions(flags, "cli", MakeInstanceId("soak", "")));
+    dds::Participant participant(
+        dds::ToParticipantOptions(flags, "cli", MakeInstanceId("soak", "")));
     {
       // Every replica and the orchestrator ready before the first job.
       std::vector<std::unique_ptr<dds::ReplicaSet>> sets;
@@ -766,17 +833,20 @@ int Main(int argc, char** argv) {
       bool ready = false;
       while (!g_stop && Clock::now() < until) {
         ready = true;
-        for (auto& s : sets) ready = ready && s->Poll().size() == static_cast<std::size_t>(o.replicas);
+        for (auto& s : sets)
+          ready = ready && s->Poll().size() == static_cast<std::size_t>(o.replicas);
         if (ready) break;
         std::this_thread::sleep_for(100ms);
       }
-      if (!ready && !g_stop) failures.push_back("the service replicas were not all ready within 60 s");
+      if (!ready && !g_stop)
+        failures.push_back("the service replicas were not all ready within 60 s");
     }
     std::unique_ptr<Jobs> jobs;
     if (failures.empty() && !g_stop) {
       jobs = std::make_unique<Jobs>(participant, o, docs);
       client::JobClient probe(participant);
-      if (probe.Orchestrators(30s).empty()) failures.push_back("the orchestrator was not ready within 30 s");
+      if (probe.Orchestrators(30s).empty())
+        failures.push_back("the orchestrator was not ready within 30 s");
     }
     if (failures.empty() && !g_stop) {
       const auto t_jobs = Clock::now();
@@ -792,8 +862,9 @@ int Main(int argc, char** argv) {
         for (auto& m : fleet.procs()) {
           if (m.down || m.child.running()) continue;
           const auto code = m.child.WaitFor(0ms).value_or(-1);
-          unexpected.push_back(m.name + " (pid " + std::to_string(m.child.pid()) + ") exited " + std::to_string(code) +
-                               " without a kill; log " + m.log + ":\n" + Tail(m.log, 10));
+          unexpected.push_back(m.name + " (pid " + std::to_string(m.child.pid()) + ") exited " +
+                               std::to_string(code) + " without a kill; log " + m.log + ":\n" +
+                               Tail(m.log, 10));
           std::fprintf(stderr, "hector-soak: %s\n", unexpected.back().c_str());
           {
             std::lock_guard lock(g_groups_mutex);
@@ -828,8 +899,8 @@ int Main(int argc, char** argv) {
           last_report = now;
           int kills = 0;
           for (const auto& [r, n] : chaos.kills) kills += n;
-          std::printf("hector-soak: %5.0f s: %d/%d job(s) finished, %d kill(s)\n", Seconds(now - t_jobs),
-                      jobs->finished(), o.jobs, kills);
+          std::printf("hector-soak: %5.0f s: %d/%d job(s) finished, %d kill(s)\n",
+                      Seconds(now - t_jobs), jobs->finished(), o.jobs, kills);
           std::fflush(stdout);
         }
       }
@@ -857,8 +928,8 @@ int Main(int argc, char** argv) {
         failures.push_back(m.name + " did not exit within " + std::to_string(limit.count()) +
                            " s of SIGTERM (killed); log " + m.log + ":\n" + Tail(m.log, 10));
       } else if (*code != 0) {
-        failures.push_back(m.name + " exited " + std::to_string(*code) + " on SIGTERM; log " + m.log + ":\n" +
-                           Tail(m.log, 10));
+        failures.push_back(m.name + " exited " + std::to_string(*code) + " on SIGTERM; log " +
+                           m.log + ":\n" + Tail(m.log, 10));
       }
       std::lock_guard lock(g_groups_mutex);
       g_groups.erase(m.child.pid());
@@ -876,7 +947,8 @@ int Main(int argc, char** argv) {
   std::vector<std::string> cleanliness;
   const auto left = ProcessesOf(ns);
   for (pid_t p : left) {
-    failures.push_back("process " + std::to_string(p) + " of namespace " + ns + " is still running (killed now)");
+    failures.push_back("process " + std::to_string(p) + " of namespace " + ns +
+                       " is still running (killed now)");
     kill(p, SIGKILL);
   }
   std::set<std::string> shm_new;
@@ -895,11 +967,11 @@ int Main(int argc, char** argv) {
       if (shm_new.count(e)) still.insert(e);
     }
     shm_cleaned = shm_new.size() - still.size();
-    for (const auto& e : still) failures.push_back("/dev/shm/" + e + " appeared during the soak and is still there");
+    for (const auto& e : still)
+      failures.push_back("/dev/shm/" + e + " appeared during the soak and is still there");
   }
-  const bool failed_jobs = std::any_of(records.begin(), records.end(), [](const JobRecord& r) {
-    return r.outcome != "succeeded";
-  });
+  const bool failed_jobs = std::any_of(records.begin(), records.end(),
+                                       [](const JobRecord& r) { return r.outcome != "succeeded"; });
   {
     std::lock_guard lock(g_events_mutex);
     g_events.close();
@@ -937,47 +1009,61 @@ int Main(int argc, char** argv) {
   for (const auto& r : records) submitted += r.job.empty() ? 0 : 1;
   const int replica_kills = chaos.kills["trim"] + chaos.kills["engine"] + chaos.kills["emissions"];
   std::printf("\n== hector soak summary (seed %llu) ==\n", static_cast<unsigned long long>(o.seed));
-  std::printf("jobs       %d submitted of %d: %d succeeded, %d failed, %d mismatched, %d unfinished  "
-              "(missions %d, sweeps %d, charts %d)\n",
-              submitted, o.jobs, outcome_count["succeeded"], outcome_count["failed"], outcome_count["mismatched"],
-              outcome_count["unfinished"] + outcome_count["not run"], group_count["mission"], group_count["sweep"],
-              group_count["chart"]);
-  std::printf("kills      %d: replicas %d (trim %d, engine %d, emissions %d), orchestrator %d; restarts %d; "
-              "unexpected exits %zu\n",
-              replica_kills + chaos.kills["orchestrator"], replica_kills, chaos.kills["trim"], chaos.kills["engine"],
-              chaos.kills["emissions"], chaos.kills["orchestrator"], chaos.restarts, unexpected.size());
-  std::printf("retries    jobs re-run after an orchestrator kill %d; service requests re-sent by the orchestrator "
-              "%.0f (final runs); client: submit %d, watch %d, fetch %d\n",
-              recovered, resent, submit_retries, watch_retries, fetch_retries);
-  std::printf("job time   p50 %.2f s, p99 %.2f s, max %.2f s (submit -> succeeded, n=%zu)\n", Percentile(times, 50),
-              Percentile(times, 99), times.empty() ? 0.0 : *std::max_element(times.begin(), times.end()),
-              times.size());
-  std::printf("run time   p50 %.2f s, p99 %.2f s (the orchestrator's started -> finished of the last run)\n",
-              Percentile(run_times, 50), Percentile(run_times, 99));
+  std::printf(
+      "jobs       %d submitted of %d: %d succeeded, %d failed, %d mismatched, %d unfinished  "
+      "(missions %d, sweeps %d, charts %d)\n",
+      submitted, o.jobs, outcome_count["succeeded"], outcome_count["failed"],
+      outcome_count["mismatched"], outcome_count["unfinished"] + outcome_count["not run"],
+      group_count["mission"], group_count["sweep"], group_count["chart"]);
+  std::printf(
+      "kills      %d: replicas %d (trim %d, engine %d, emissions %d), orchestrator %d; restarts "
+      "%d; "
+      "unexpected exits %zu\n",
+      replica_kills + chaos.kills["orchestrator"], replica_kills, chaos.kills["trim"],
+      chaos.kills["engine"], chaos.kills["emissions"], chaos.kills["orchestrator"], chaos.restarts,
+      unexpected.size());
+  std::printf(
+      "retries    jobs re-run after an orchestrator kill %d; service requests re-sent by the "
+      "orchestrator "
+      "%.0f (final runs); client: submit %d, watch %d, fetch %d\n",
+      recovered, resent, submit_retries, watch_retries, fetch_retries);
+  std::printf("job time   p50 %.2f s, p99 %.2f s, max %.2f s (submit -> succeeded, n=%zu)\n",
+              Percentile(times, 50), Percentile(times, 99),
+              times.empty() ? 0.0 : *std::max_element(times.begin(), times.end()), times.size());
+  std::printf(
+      "run time   p50 %.2f s, p99 %.2f s (the orchestrator's started -> finished of the last "
+      "run)\n",
+      Percentile(run_times, 50), Percentile(run_times, 99));
   for (const auto& d : docs) {
     auto it = by_doc.find(d.name);
     if (it == by_doc.end()) continue;
-    std::printf("  %-28s n=%3zu  p50 %6.2f s  max %6.2f s  re-sent %5.0f  (in process %.2f s)\n", d.name.c_str(),
-                it->second.size(), Percentile(it->second, 50), *std::max_element(it->second.begin(), it->second.end()),
-                resent_by_doc[d.name], d.reference_s);
+    std::printf("  %-28s n=%3zu  p50 %6.2f s  max %6.2f s  re-sent %5.0f  (in process %.2f s)\n",
+                d.name.c_str(), it->second.size(), Percentile(it->second, 50),
+                *std::max_element(it->second.begin(), it->second.end()), resent_by_doc[d.name],
+                d.reference_s);
   }
   std::string codes;
   for (const auto& [n, c] : stop_codes) codes += " " + n + "=" + std::to_string(c);
   std::printf("stop       SIGTERM exit codes:%s\n", codes.c_str());
-  std::printf("clean      processes of the namespace left: %zu; new /dev/shm entries: %zu (%zu removed by fastdds "
-              "shm clean); temp directory %s\n",
-              left.size(), shm_new.size(), shm_cleaned, keep ? ("kept: " + dir).c_str() : "removed");
+  std::printf(
+      "clean      processes of the namespace left: %zu; new /dev/shm entries: %zu (%zu removed by "
+      "fastdds "
+      "shm clean); temp directory %s\n",
+      left.size(), shm_new.size(), shm_cleaned, keep ? ("kept: " + dir).c_str() : "removed");
   std::printf("wall       %s for the jobs, %s in all\n", Duration(wall_s).c_str(),
               Duration(Seconds(Clock::now() - t_start)).c_str());
 
   for (const auto& r : records) {
     if (r.doc != nullptr && r.outcome != "succeeded") {
       failures.push_back("job " + std::to_string(r.index) + " (" + r.doc->name + ") " +
-                         (r.job.empty() ? "never accepted" : r.job) + ": " + r.outcome + ": " + r.reason);
+                         (r.job.empty() ? "never accepted" : r.job) + ": " + r.outcome + ": " +
+                         r.reason);
     }
   }
   for (const auto& u : unexpected) failures.push_back(u);
-  if (g_wall_bound_hit) failures.push_back("the wall bound of " + std::to_string(static_cast<int>(o.seconds)) + " s cut the run short");
+  if (g_wall_bound_hit)
+    failures.push_back("the wall bound of " + std::to_string(static_cast<int>(o.seconds)) +
+                       " s cut the run short");
   if (!failures.empty()) {
     std::fprintf(stderr, "\nhector-soak: %zu check(s) failed:\n", failures.size());
     for (const auto& f : failures) std::fprintf(stderr, "  - %s\n", f.c_str());
