@@ -1,6 +1,7 @@
 #include "mission_ports.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "hector/dds/participant.hpp"
 #include "port_wire.hpp"
@@ -151,7 +152,10 @@ std::future<std::vector<Answer>> AnswerWhenReplied(std::future<Result> future, s
     auto result = future.get();
     counters->End();
     if (result.reply) counters->Served(result.server_instance, n);
-    if (!result.reply) return FailedAnswers<Answer>(n, what + " request: " + Describe(result.status));
+    // No reply at all (the client's timeout, retries exhausted, every replica busy): a transport
+    // failure, which the port contract (mission/ports.hpp) carries as an exception — the loop
+    // reports a port failure of the segment, never an infeasible point.
+    if (!result.reply) throw std::runtime_error(what + " request: " + Describe(result.status));
     return convert(*result.reply);
   });
 }
@@ -246,11 +250,11 @@ std::future<std::vector<mission::EmissionsAnswer>> DdsEmissionsPort::Submit(
                           if (result.reply) {
                             counters->Served(result.server_instance, part.indices.size());
                           }
-                          answers = result.reply
-                                        ? FromEmissionsReply(*result.reply, part.indices.size())
-                                        : FailedAnswers<mission::EmissionsAnswer>(
-                                              part.indices.size(),
-                                              "emissions request: " + Describe(result.status));
+                          if (!result.reply) {  // a transport failure: see AnswerWhenReplied
+                            counters->End();
+                            throw std::runtime_error("emissions request: " + Describe(result.status));
+                          }
+                          answers = FromEmissionsReply(*result.reply, part.indices.size());
                         }
                         for (std::size_t k = 0; k < part.indices.size(); ++k) {
                           out[part.indices[k]] = std::move(answers[k]);

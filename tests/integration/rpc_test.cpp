@@ -83,6 +83,17 @@ void ExpectEcho(const v1::TrimRequest& sent, const EchoClient::Result& r) {
   }
 }
 
+/// `n` one-point requests submitted at once (kept in `sent`); their futures in order.
+std::vector<std::future<EchoClient::Result>> SubmitBurst(EchoClient& client, std::size_t n,
+                                                         std::vector<v1::TrimRequest>* sent) {
+  std::vector<std::future<EchoClient::Result>> futures;
+  for (std::size_t k = 0; k < n; ++k) {
+    sent->push_back(MakeRequest(k, 1));
+    futures.push_back(client.Submit(sent->back()));
+  }
+  return futures;
+}
+
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path);
   std::stringstream s;
@@ -207,11 +218,7 @@ TEST(Rpc, AFullWorkQueueAnswersBusyAndTheNextReplicaServes) {
   EchoClient client(participant, o);
   ASSERT_TRUE(client.WaitForReplicas(2, 10s));
   std::vector<v1::TrimRequest> sent;
-  std::vector<std::future<EchoClient::Result>> futures;
-  for (std::size_t k = 0; k < 12; ++k) {
-    sent.push_back(MakeRequest(k, 1));
-    futures.push_back(client.Submit(sent.back()));
-  }
+  auto futures = SubmitBurst(client, 12, &sent);
   std::map<std::string, int> by_server;
   for (std::size_t k = 0; k < futures.size(); ++k) {
     auto r = futures[k].get();
@@ -247,11 +254,7 @@ TEST(Rpc, ABusyReplicaWithNoOtherIsTriedAgainUntilItServes) {
   EchoClient client(participant, o);
   ASSERT_TRUE(client.WaitForReplicas(1, 10s));
   std::vector<v1::TrimRequest> sent;
-  std::vector<std::future<EchoClient::Result>> futures;
-  for (std::size_t k = 0; k < 8; ++k) {
-    sent.push_back(MakeRequest(k, 1));
-    futures.push_back(client.Submit(sent.back()));
-  }
+  auto futures = SubmitBurst(client, 8, &sent);
   for (std::size_t k = 0; k < futures.size(); ++k) ExpectEcho(sent[k], futures[k].get());
   auto c = client.counters();
   EXPECT_GE(c.busy, 1u);

@@ -757,6 +757,7 @@ class Runner {
         result_.status = MissionStatus::kInfeasible;
         result_.message = "infeasible at segment " + std::to_string(result_.infeasible->segment) +
                           ": " + result_.infeasible->what;
+        if (!result_.infeasible->reason.empty()) result_.message += " (" + result_.infeasible->reason + ")";
       }
       return;
     }

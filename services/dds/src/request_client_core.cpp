@@ -307,12 +307,7 @@ void RequestClientCore::OnReply(const ReplyHeader& h, const Status& status, void
     for (const auto& [name, r] : replicas_state_) other |= r.ready && name != h.server_instance;
     if (!other && status.code == StatusCode::kShuttingDown) {
       // Nobody else can serve it: a kShuttingDown answer is the final word.
-      ReleaseTarget(p);
-      queue_.erase(std::remove(queue_.begin(), queue_.end(), id), queue_.end());
-      ++counters_.answered;
-      ++counters_.answered_per_replica[h.server_instance];
-      Complete(p, status, reply, h.server_instance);
-      pending_.erase(it);
+      CompleteAnsweredLocked(it, status, reply, h.server_instance);
     } else if (current_attempt) {
       // Only the answer to the attempt in flight: a late kTimeout of an earlier attempt (that
       // replica was busy, the client resent meanwhile) says nothing about the current one.
@@ -325,14 +320,21 @@ void RequestClientCore::OnReply(const ReplyHeader& h, const Status& status, void
   if (p.attempts == 1 && h.request.attempt == 0 && current_attempt) {
     SampleRoundTripLocked(now - p.attempt_sent);  // never a resent one (Karn)
   }
-  ReleaseTarget(p);
-  queue_.erase(std::remove(queue_.begin(), queue_.end(), id), queue_.end());
-  ++counters_.answered;
-  ++counters_.answered_per_replica[h.server_instance];
-  Complete(p, status, reply, h.server_instance);
-  pending_.erase(it);
+  CompleteAnsweredLocked(it, status, reply, h.server_instance);
   wake_ = true;  // the window has room again
   cv_.notify_all();
+}
+
+void RequestClientCore::CompleteAnsweredLocked(std::map<std::uint64_t, Pending>::iterator it,
+                                               const Status& status, void* reply,
+                                               const std::string& server) {
+  auto& p = it->second;
+  ReleaseTarget(p);
+  queue_.erase(std::remove(queue_.begin(), queue_.end(), p.id), queue_.end());
+  ++counters_.answered;
+  ++counters_.answered_per_replica[server];
+  Complete(p, status, reply, server);
+  pending_.erase(it);
 }
 
 RequestHeader RequestClientCore::MakeHeader(std::uint64_t id, std::uint32_t attempt,

@@ -153,6 +153,9 @@ class RequestClientCore {
   std::size_t ReadyCountLocked() const;
   void Complete(Pending& p, Status status, void* reply = nullptr, std::string server = "");
   void ReleaseTarget(Pending& p);
+  /// A reply that ends request `it`: the window, the counters, the slot, the pending entry.
+  void CompleteAnsweredLocked(std::map<std::uint64_t, Pending>::iterator it, const Status& status,
+                              void* reply, const std::string& server);
   static std::string TriedList(const Pending& p);
   void Retry(std::uint64_t id, Pending& p, const std::string& why, Clock::time_point now);
   void RequeueAfterBusy(std::uint64_t id, Pending& p, const std::string& server, Clock::time_point now);
