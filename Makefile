@@ -4,7 +4,7 @@ PRESET ?= dev
 BUILD_DIR := build
 CTEST_ARGS ?=
 
-.PHONY: deps build test demo lint clean package fuzz
+.PHONY: deps build test demo lint clean package fuzz sanitize
 
 deps:
 	./deploy/install-deps.sh
@@ -34,6 +34,13 @@ lint:
 FUZZ_SECONDS ?= 60
 fuzz:
 	FUZZ_SECONDS=$(FUZZ_SECONDS) ./tests/fuzz/run_fuzz.sh
+
+# Sanitizers (issue 17 item 6): builds the asan (ASan + UBSan + LSan) and tsan presets in build-asan
+# and build-tsan and runs the unit and integration tests under each, the options and the commented
+# suppressions of tests/sanitize/ in the environment (children inherit them); one summary line per
+# preset. Not part of make test. SANITIZE_PRESETS="asan" for one.
+sanitize: deps
+	./tests/sanitize/run_sanitize.sh
 
 clean:
 	rm -rf $(BUILD_DIR) build-asan build-tsan build-release build-fuzz

@@ -20,6 +20,26 @@ set_tests_properties(fixture.dds_cleanup PROPERTIES FIXTURES_CLEANUP dds LABELS 
 add_test(NAME fixture.dds_setup COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/clean_shm.sh)
 set_tests_properties(fixture.dds_setup PROPERTIES FIXTURES_SETUP dds LABELS "integration")
 
+# ctest's per-test limits grow by HECTOR_TEST_TIMEOUT_SCALE: the sanitizer builds run the same
+# tests several times slower (tests/sanitize/run_sanitize.sh, `make sanitize`). Default 1, 5 with
+# HECTOR_SANITIZE. hector_gtest scales its TIMEOUT; hector_scale_test_timeouts() scales every test of
+# the calling directory added with add_test (call it after them).
+if(HECTOR_SANITIZE)
+  set(HECTOR_TEST_TIMEOUT_SCALE 5 CACHE STRING "Multiplier of the ctest TIMEOUT of every test")
+else()
+  set(HECTOR_TEST_TIMEOUT_SCALE 1 CACHE STRING "Multiplier of the ctest TIMEOUT of every test")
+endif()
+function(hector_scale_test_timeouts)
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  foreach(t IN LISTS tests)
+    get_test_property(${t} TIMEOUT seconds)
+    if(seconds)
+      math(EXPR seconds "${seconds} * ${HECTOR_TEST_TIMEOUT_SCALE}")
+      set_tests_properties(${t} PROPERTIES TIMEOUT ${seconds})
+    endif()
+  endforeach()
+endfunction()
+
 # hector_gtest(NAME LABEL [DOMAIN N] [LOCK] [SERIAL] SOURCES... LIBS...)
 # Integration tests get a DDS domain of their own (1..99), the pid directory, a cleared Fast DDS
 # environment and the dds fixtures; LOCK serializes multi-process tests on 2 cores; SERIAL runs
@@ -33,6 +53,7 @@ function(hector_gtest name label)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 60)
   endif()
+  math(EXPR T_TIMEOUT "${T_TIMEOUT} * ${HECTOR_TEST_TIMEOUT_SCALE}")
   # Compiled in rather than set through ENVIRONMENT (lists do not survive gtest_discover_tests);
   # HECTOR_TEST_DOMAIN / HECTOR_TEST_PID_DIR in the environment still override them.
   if(T_DOMAIN)
@@ -146,6 +167,8 @@ target_compile_definitions(hector_validation_support PRIVATE
 hector_target_warnings(hector_validation_support)
 hector_gtest(expected_deviation_test unit SOURCES validation/support/expected_deviation_test.cpp
              LIBS hector_validation_support)
+
+hector_scale_test_timeouts()
 
 # Each shipped profile is parsed by Fast DDS itself in its own process (profiles_test above).
 add_subdirectory(mission)

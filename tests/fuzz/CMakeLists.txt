@@ -36,3 +36,4 @@ hector_fuzz_target(requests requests_fuzz.cpp hector_trim_node hector_trim_confi
                    hector_engine_node hector_engine_config hector_emissions_node
                    hector_emissions_config)
 hector_fuzz_target(result_codec result_codec_fuzz.cpp hector_mission_job hector_mission_report)
+hector_scale_test_timeouts()

@@ -7,6 +7,7 @@ add_test(NAME unit.python.Module
          COMMAND ${hector_python_interpreter} ${CMAKE_CURRENT_SOURCE_DIR}/module_test.py)
 set_tests_properties(unit.python.Module PROPERTIES LABELS unit TIMEOUT 120
   ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;HECTOR_TEST_DOMAIN=71;HECTOR_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+hector_scale_test_timeouts()
 # Integration: docs/examples/sweep_table.py against a private service set (domain 70).
 hector_gtest(python_example_test integration DOMAIN 70 LOCK TIMEOUT 420
              SOURCES python_example_test.cpp LIBS nlohmann_json::nlohmann_json)

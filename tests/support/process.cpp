@@ -133,7 +133,7 @@ void ChildProcess::Signal(int sig) const {
 }
 
 std::optional<int> ChildProcess::WaitFor(std::chrono::milliseconds timeout) {
-  auto deadline = std::chrono::steady_clock::now() + timeout;
+  auto deadline = std::chrono::steady_clock::now() + Scaled(timeout);
   while (running()) {
     if (std::chrono::steady_clock::now() >= deadline) return std::nullopt;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -151,7 +151,7 @@ CommandResult RunCommand(const std::vector<std::string>& argv, std::chrono::mill
   o.working_dir = dir;
   auto child = ChildProcess::Spawn(argv, o);
   CommandResult r;
-  auto code = child.WaitFor(timeout);
+  auto code = child.WaitFor(timeout);  // scaled there
   if (!code) {
     r.timed_out = true;
     child.Signal(SIGKILL);
@@ -161,6 +161,22 @@ CommandResult RunCommand(const std::vector<std::string>& argv, std::chrono::mill
   r.out = ReadFile(o.stdout_path);
   r.err = ReadFile(o.stderr_path);
   return r;
+}
+
+double TimeScale() {
+  static const double scale = [] {
+    const char* text = std::getenv("HECTOR_TEST_TIME_SCALE");
+    if (text == nullptr) return 1.0;
+    char* end = nullptr;
+    double x = std::strtod(text, &end);
+    return end != text && *end == '\0' && x >= 1.0 && x <= 100.0 ? x : 1.0;
+  }();
+  return scale;
+}
+
+std::chrono::milliseconds Scaled(std::chrono::milliseconds d) {
+  return std::chrono::milliseconds(static_cast<std::chrono::milliseconds::rep>(
+      static_cast<double>(d.count()) * TimeScale()));
 }
 
 std::string BinPath(const std::string& name) { return std::string(HECTOR_BIN_DIR) + "/" + name; }

@@ -30,7 +30,7 @@ class ChildProcess {
   pid_t pid() const { return pid_; }
   bool running();
   void Signal(int sig) const;
-  /// Waits up to `timeout` for exit; returns the exit code (128 + signal when killed).
+  /// Waits up to Scaled(`timeout`) for exit; returns the exit code (128 + signal when killed).
   std::optional<int> WaitFor(std::chrono::milliseconds timeout);
 
  private:
@@ -45,10 +45,18 @@ struct CommandResult {
   std::string err;
 };
 
-/// Runs a command to completion (killed after `timeout`), capturing stdout and stderr.
+/// Runs a command to completion (killed after Scaled(`timeout`)), capturing stdout and stderr.
 CommandResult RunCommand(const std::vector<std::string>& argv,
                          std::chrono::milliseconds timeout = std::chrono::seconds(30),
                          const std::map<std::string, std::string>& env = {});
+
+/// HECTOR_TEST_TIME_SCALE from the environment (a number >= 1; default and anything else: 1). The
+/// sanitizer runs (tests/sanitize/run_sanitize.sh) set it: instrumented processes start, discover
+/// and compute several times slower, so the tests' waits for other processes grow by this factor.
+/// The bounds the tests assert on the services themselves do not.
+double TimeScale();
+/// `d` times TimeScale().
+std::chrono::milliseconds Scaled(std::chrono::milliseconds d);
 
 /// Path of a built executable (build/bin/<name>).
 std::string BinPath(const std::string& name);

@@ -77,8 +77,9 @@ struct ServiceFleet {
     }
     return j;
   }
+  /// `limit` is scaled by HECTOR_TEST_TIME_SCALE (process.hpp).
   bool AllReadyWithin(std::chrono::seconds limit) const {
-    return ReadyRoles(WaitAllReady(std::chrono::steady_clock::now() + limit)).size() ==
+    return ReadyRoles(WaitAllReady(std::chrono::steady_clock::now() + Scaled(limit))).size() ==
            kServiceRoles.size();
   }
 };
