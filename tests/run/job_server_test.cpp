@@ -364,8 +364,16 @@ TEST(JobServer, ChunkedFetchesSpareTheirJobFromRetention) {
   const auto third = f.Call(Submit("ok:tiny", "s2")).jobs()[0].job();
   f.WaitTerminal(third);
   // Retention runs after the job's terminal state is stored and announced: wait for it (bounded)
-  // rather than race it (this assertion failed once under a loaded machine).
-  for (int i = 0; i < 500 && (f.store->Find(first).has_value() || f.store->Find(second).has_value()); ++i) {
+  // rather than race it (this assertion failed once under a loaded machine). It removes the rows
+  // first, then announces each removal: wait for the announcements too (under ASan the second came
+  // after the rows were gone and before the check).
+  auto removals = [&] {
+    std::lock_guard lock(f.events.m);
+    return f.events.removed.size();
+  };
+  for (int i = 0; i < 500 && (f.store->Find(first).has_value() || f.store->Find(second).has_value() ||
+                              removals() < 2);
+       ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   EXPECT_FALSE(f.store->Find(first).has_value()) << "read finished: retention applies again";
