@@ -197,7 +197,9 @@ TEST(Topic, EchoOnATopicNobodyWritesExitsThreeWithinTheTimeout) {
       RunCommand(fleet.Cli({"topic", "echo", "hector/v1/trim/request", "--timeout", "2"}), 30s);
   auto took = Clock::now() - started;
   EXPECT_EQ(r.exit_code, 3) << r.out << r.err;
-  EXPECT_LE(took, 4s) << std::chrono::duration<double>(took).count() << " s";
+  // The 2 s of --timeout plus the process's own start and stop (scaled: an instrumented build
+  // creates and deletes its participant several times slower).
+  EXPECT_LE(took, 2s + Scaled(2s)) << std::chrono::duration<double>(took).count() << " s";
   EXPECT_NE(r.err.find("hector/v1/trim/request"), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
 }
