@@ -260,7 +260,8 @@ TEST(JobService, SigtermPutsTheRunningSweepBackAndTheRestartCompletesIt) {
   auto w = bus.Run({"watch", job, "--timeout", "600"}, 620s);
   EXPECT_EQ(w.exit_code, 0) << w.err << w.out;
   const std::string out = bus.dir + "/sweep.json";
-  ASSERT_EQ(bus.Run({"results", job, "--json", out, "--quiet"}).exit_code, 0);
+  const auto results = bus.Run({"results", job, "--json", out, "--quiet"});
+  ASSERT_EQ(results.exit_code, 0) << results.err << results.out << ReadText(bus.dir + "/orch-a-1.log");
   auto sweep = ReadJson(out);
   ASSERT_EQ(sweep["points"].size(), 12u);
   for (const auto& p : sweep["points"]) EXPECT_EQ(p["status"], "converged") << p.dump();
