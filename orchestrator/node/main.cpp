@@ -372,6 +372,7 @@ int Main(int argc, char** argv) {
         ->capture_default_str();
     app.add_option("--request-timeout", settings->request_timeout_s,
                    "seconds per service request, all attempts")
+        ->envname("HECTOR_REQUEST_TIMEOUT")
         ->capture_default_str();
     app.add_option("--state-dir", settings->state_dir,
                    "the job store's directory (default $XDG_STATE_HOME/hector/orchestrator/"
