@@ -86,7 +86,7 @@ TEST(NodeClockSkew, ANodeWhoseClockIsAMinuteOffIsFreshWhileItBeatsAndStaleWhenIt
   SkewedNode ahead(ns, 60s);
   Participant cli(Options(ns, "cli", MakeInstanceId("cli", "")));
   NodeListOptions o;
-  o.timeout = 3000ms;
+  o.timeout = test::Scaled(3000ms);  // discovery of three participants in this process (TSan: > 3 s)
   auto nodes = ListNodes(cli, o);
   for (const auto* node : {&behind, &ahead}) {
     const auto* e = Find(nodes, node->instance());
