@@ -73,6 +73,7 @@ function(hector_gtest name label)
 endfunction()
 
 hector_gtest(status_convert_test unit SOURCES unit/status_convert_test.cpp LIBS hector_dds)
+hector_gtest(type_support_test unit SOURCES unit/type_support_test.cpp LIBS hector_dds)
 hector_gtest(interface_lock_test unit SOURCES unit/interface_lock_test.cpp LIBS hector_common)
 hector_gtest(profiles_test unit SOURCES unit/profiles_test.cpp LIBS hector_dds)
 hector_gtest(config_errors_test unit SOURCES unit/config_errors_test.cpp LIBS hector_config)
