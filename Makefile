@@ -4,7 +4,7 @@ PRESET ?= dev
 BUILD_DIR := build
 CTEST_ARGS ?=
 
-.PHONY: deps build test demo lint clean package fuzz soak
+.PHONY: deps build test demo lint clean package fuzz soak sanitize
 
 deps:
 	./deploy/install-deps.sh
@@ -47,6 +47,13 @@ SOAK_ARGS ?=
 soak: build
 	timeout --signal=TERM --kill-after=30 $$(( $(SOAK_SECONDS) + 120 )) \
 	  $(BUILD_DIR)/bin/hector-soak --jobs $(SOAK_JOBS) --seconds $(SOAK_SECONDS) --seed $(SOAK_SEED) $(SOAK_ARGS)
+
+# Sanitizers (issue 17 item 6): builds the asan (ASan + UBSan + LSan) and tsan presets in build-asan
+# and build-tsan and runs the unit and integration tests under each, the options and the commented
+# suppressions of tests/sanitize/ in the environment (children inherit them); one summary line per
+# preset. Not part of make test. SANITIZE_PRESETS="asan" for one.
+sanitize: deps
+	./tests/sanitize/run_sanitize.sh
 
 clean:
 	rm -rf $(BUILD_DIR) build-asan build-tsan build-release build-fuzz
