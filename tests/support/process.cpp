@@ -8,6 +8,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -90,12 +91,14 @@ ChildProcess ChildProcess::Spawn(const std::vector<std::string>& argv,
   RecordPid(pid);
   ChildProcess c;
   c.pid_ = pid;
+  if (options.working_dir.empty()) c.owned_dir_ = wd;
   return c;
 }
 
 ChildProcess::ChildProcess(ChildProcess&& other) noexcept
-    : pid_(other.pid_), exit_code_(other.exit_code_) {
+    : pid_(other.pid_), exit_code_(other.exit_code_), owned_dir_(std::move(other.owned_dir_)) {
   other.pid_ = -1;
+  other.owned_dir_.clear();
 }
 
 ChildProcess& ChildProcess::operator=(ChildProcess&& other) noexcept {
@@ -103,7 +106,9 @@ ChildProcess& ChildProcess::operator=(ChildProcess&& other) noexcept {
     this->~ChildProcess();
     pid_ = other.pid_;
     exit_code_ = other.exit_code_;
+    owned_dir_ = std::move(other.owned_dir_);
     other.pid_ = -1;
+    other.owned_dir_.clear();
   }
   return *this;
 }
@@ -115,6 +120,11 @@ ChildProcess::~ChildProcess() {
   }
   if (pid_ > 0) ForgetPid(pid_);
   pid_ = -1;
+  if (!owned_dir_.empty()) {
+    std::error_code ec;  // best effort: a test never fails on its clean-up
+    std::filesystem::remove_all(owned_dir_, ec);
+    owned_dir_.clear();
+  }
 }
 
 bool ChildProcess::running() {
@@ -160,6 +170,8 @@ CommandResult RunCommand(const std::vector<std::string>& argv, std::chrono::mill
   r.exit_code = code.value_or(-1);
   r.out = ReadFile(o.stdout_path);
   r.err = ReadFile(o.stderr_path);
+  std::error_code ec;  // the output is read: the directory goes (best effort)
+  std::filesystem::remove_all(dir, ec);
   return r;
 }
 

@@ -36,6 +36,7 @@ class ChildProcess {
  private:
   pid_t pid_ = -1;
   std::optional<int> exit_code_;
+  std::string owned_dir_;  // the working directory Spawn made (no working_dir given): removed with it
 };
 
 struct CommandResult {
