@@ -46,7 +46,6 @@ std::vector<ReplicaInfo> ReplicaSet::PollWithLoad() {
                                 info.instance_state == fdds::ALIVE_INSTANCE_STATE;
       auto& l = load_[s.instance_id()];
       l.instance = s.instance_id();
-      l.load = s.load();
       l.per_point_cost_s = s.per_point_cost_s();
       l.queued_requests = s.queued_requests();
       l.incarnation = s.host() + ":" + std::to_string(s.pid());

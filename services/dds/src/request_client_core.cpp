@@ -50,7 +50,7 @@ RequestClientCore::~RequestClientCore() { Stop(); }
 
 void RequestClientCore::Start(PingWriter ping) {
   std::lock_guard lock(mutex_);
-  if (thread_.joinable() || stopped_) return;
+  if (thread_.joinable() || stop_) return;
   ping_ = std::move(ping);
   thread_ = std::thread([this] { Run(); });
 }
@@ -59,8 +59,7 @@ void RequestClientCore::Stop() {
   std::map<std::uint64_t, Pending> detached;
   {
     std::lock_guard lock(mutex_);
-    if (stopped_) return;
-    stopped_ = true;
+    if (stop_) return;
     stop_ = true;
     wake_ = true;
     detached.swap(pending_);
@@ -80,7 +79,7 @@ std::uint64_t RequestClientCore::Submit(std::shared_ptr<RequestSlot> slot, std::
   {
     std::lock_guard lock(mutex_);
     id = ++next_id_;
-    if (stopped_) {
+    if (stop_) {
       Pending p;
       p.id = id;
       p.slot = std::move(slot);

@@ -13,10 +13,10 @@ class DataReader;
 
 namespace hector::dds {
 
-/// One live replica and the load it last published (NodeStatus, 1 s period).
+/// One live replica and the load it last published (NodeStatus, 1 s period): what the client's
+/// replica choice uses.
 struct ReplicaInfo {
   std::string instance;
-  double load = 0.0;               // busy fraction of its compute thread, 0..1
   double per_point_cost_s = 0.0;   // mean compute time per point so far (0 before any)
   std::uint32_t queued_requests = 0;  // waiting in its work queue
   /// Which process holds the instance id now ("<host>:<pid>" of its NodeStatus): a replica

@@ -185,8 +185,7 @@ class RequestClientCore {
   static constexpr std::uint64_t kPingIdBit = 1ULL << 63;
   std::size_t rr_ = 0;
   ClientCounters counters_;
-  bool stop_ = false;
-  bool stopped_ = false;
+  bool stop_ = false;  // Stop() was called: no dispatcher, no new request
   bool wake_ = false;  // set (under mutex_) by anything that gives the dispatcher work
   bool adaptive_ = true;
   std::chrono::milliseconds max_attempt_timeout_{0};
