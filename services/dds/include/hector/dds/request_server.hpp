@@ -85,16 +85,23 @@ class RequestServer final : public ServerBase {
                         MustBeCreatedRule(participant_.options(), true));
     }
     // Only requests addressed to this instance (or to anyone) reach the reader: target_filter.hpp.
-    const std::vector<std::string> params{instance_};
-    filtered_ = participant_.get()->create_contentfilteredtopic(
-        request_topic + "/to/" + instance_, req_topic, "target_instance", params,
-        kTargetFilterClass);
-    if (filtered_ == nullptr) {
-      throw ConfigError({request_topic}, "content filtered topic", instance_,
-                        "Fast DDS must create the target-instance filter");
+    // Not on a secure bus: there a filtered reader of the trim service missed the orchestrator's
+    // readiness pings for 10 s in 2 of 4 runs of SecureBus.Roles… (2026-12-22; the payload the
+    // filter sees may be the protected one). There IsAddressedTo alone drops the others' requests.
+    fdds::TopicDescription* source = req_topic;
+    if (participant_.options().identity.empty()) {
+      const std::vector<std::string> params{instance_};
+      filtered_ = participant_.get()->create_contentfilteredtopic(
+          request_topic + "/to/" + instance_, req_topic, "target_instance", params,
+          kTargetFilterClass);
+      if (filtered_ == nullptr) {
+        throw ConfigError({request_topic}, "content filtered topic", instance_,
+                          "Fast DDS must create the target-instance filter");
+      }
+      source = filtered_;
     }
     reader_ = participant_.subscriber()->create_datareader_with_profile(
-        filtered_, kRpcReaderProfile, &listener_, fdds::StatusMask::data_available());
+        source, kRpcReaderProfile, &listener_, fdds::StatusMask::data_available());
     if (reader_ == nullptr) {
       throw ConfigError({request_topic}, "datareader", kRpcReaderProfile,
                         MustBeCreatedRule(participant_.options(), false));
@@ -104,7 +111,7 @@ class RequestServer final : public ServerBase {
   ~RequestServer() override {
     reader_->set_listener(nullptr);
     participant_.subscriber()->delete_datareader(reader_);
-    participant_.get()->delete_contentfilteredtopic(filtered_);
+    if (filtered_ != nullptr) participant_.get()->delete_contentfilteredtopic(filtered_);
     writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 500000000));
     participant_.publisher()->delete_datawriter(writer_);
   }
