@@ -45,6 +45,7 @@ SOAK_SECONDS ?= 1500
 SOAK_SEED ?= 0
 SOAK_ARGS ?=
 soak: build
+	cmake --build --preset $(PRESET) --target hector-soak
 	timeout --signal=TERM --kill-after=30 $$(( $(SOAK_SECONDS) + 120 )) \
 	  $(BUILD_DIR)/bin/hector-soak --jobs $(SOAK_JOBS) --seconds $(SOAK_SECONDS) --seed $(SOAK_SEED) $(SOAK_ARGS)
 

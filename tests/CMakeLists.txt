@@ -82,6 +82,10 @@ hector_gtest(launch_plan_test unit SOURCES unit/launch_plan_test.cpp LIBS hector
 hector_gtest(bad_input_test unit TIMEOUT 240 SOURCES robustness/bad_input_test.cpp
              LIBS hector_trim_node hector_trim_config hector_engine_node hector_engine_config
                   hector_emissions_node hector_emissions_config)
+# Issue 18 item 2: the compute pool of `--threads N` and the batch solvers' bit-identity under it.
+hector_gtest(compute_threads_test unit TIMEOUT 120 SOURCES unit/compute_threads_test.cpp
+             LIBS hector_trim_node hector_trim_config hector_engine_node hector_engine_config
+                  hector_emissions_node hector_emissions_config)
 hector_gtest(dependency_rule_test unit SOURCES unit/dependency_rule_test.cpp)
 hector_gtest(cli_validate_test unit SOURCES unit/cli_validate_test.cpp)
 hector_gtest(foca_test unit SOURCES unit/foca_test.cpp LIBS hector_common)
@@ -128,8 +132,9 @@ add_dependencies(hector-restart-repro hector-test-echo)
 endif()
 
 # The soak (issue 17 item 5): jobs through the job server while replicas and the orchestrator are
-# killed and restarted. Run by `make soak` (tests/soak/soak.cpp), never a ctest.
-add_executable(hector-soak soak/soak.cpp)
+# killed and restarted. Run by `make soak` (tests/soak/soak.cpp), never a ctest. Not in the default
+# build (issue 18 item 5: its one source costs ~30-60 s): `make soak` builds the target by name.
+add_executable(hector-soak EXCLUDE_FROM_ALL soak/soak.cpp)
 target_link_libraries(hector-soak PRIVATE hector_test_support hector_job_client hector_mission_job
                       hector_result_json)
 hector_target_warnings(hector-soak)

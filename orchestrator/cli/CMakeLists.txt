@@ -17,3 +17,7 @@ target_link_libraries(hector PRIVATE hector_record_file)
 target_link_libraries(hector PRIVATE OpenSSL::Crypto)
 hector_target_warnings(hector)
 install(TARGETS hector RUNTIME DESTINATION bin)
+# Unity build (issue 18 item 5): every command file includes CLI11 2.1, whose header alone costs
+# ~5 s of compile time per translation unit (it defines its validators in every one); batching
+# the command files pays that, and the shared Fast DDS / protobuf headers, once per batch.
+set_target_properties(hector PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)

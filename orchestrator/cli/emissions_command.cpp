@@ -44,7 +44,7 @@ struct EmissionsArgs {
   double timeout_s = 30.0;
 };
 
-struct CalibrateArgs {
+struct EmissionsCalibrateArgs {
   std::string combustor;
   std::string data_set;
   double target_ei = 0.0;
@@ -140,7 +140,7 @@ int Run(const EmissionsArgs& args, const dds::CommonFlags& flags) {
       [&](const v1::EmissionsReply& reply) { return Print(args, reply); });
 }
 
-int RunCalibrate(const CalibrateArgs& args) {
+int RunEmissionsCalibrate(const EmissionsCalibrateArgs& args) {
   auto loaded = emissions::LoadCombustor(args.combustor);
   for (const auto& d : loaded.diagnostics) std::fprintf(stderr, "%s\n", d.ToString().c_str());
   if (!loaded.ok()) return kExitInvalid;
@@ -207,7 +207,7 @@ void AddEmissionsCommand(CLI::App& app, const dds::CommonFlags& flags, std::func
   cmd->add_flag("--in-process", args->in_process,
                 "run the emissions core here (no DDS participant)");
 
-  auto cal = std::make_shared<CalibrateArgs>();
+  auto cal = std::make_shared<EmissionsCalibrateArgs>();
   auto* calibrate = cmd->add_subcommand(
       "calibrate",
       "find the common zone-volume scale that matches a target EI NOx and write the "
@@ -234,7 +234,7 @@ void AddEmissionsCommand(CLI::App& app, const dds::CommonFlags& flags, std::func
         return kExitUsage;
       }
       if (cal->target_source.empty()) cal->target_source = "given on the command line";
-      return RunCalibrate(*cal);
+      return RunEmissionsCalibrate(*cal);
     };
   });
   cmd->callback([&run, &flags, args, calibrate, combustor] {

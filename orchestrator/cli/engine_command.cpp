@@ -41,7 +41,7 @@ struct EngineArgs {
   double timeout_s = 30.0;
 };
 
-struct CalibrateArgs {
+struct EngineCalibrateArgs {
   std::string engine;
   std::string out;
 };
@@ -210,7 +210,7 @@ std::string Today() {
   return buf;
 }
 
-int RunCalibrate(const CalibrateArgs& args) {
+int RunEngineCalibrate(const EngineCalibrateArgs& args) {
   auto setup = engine::LoadCalibrationSetup(args.engine);
   for (const auto& d : setup.diagnostics) std::fprintf(stderr, "%s\n", d.ToString().c_str());
   if (!setup.definition) return kExitInvalid;
@@ -270,13 +270,13 @@ void AddEngineCommand(CLI::App& app, const dds::CommonFlags& flags, std::functio
       ->capture_default_str()->check(FiniteNumber());
   cmd->add_flag("--json", args->json, "JSON on stdout");
   cmd->add_flag("--in-process", args->in_process, "run the engine core here (no DDS participant)");
-  auto cal = std::make_shared<CalibrateArgs>();
+  auto cal = std::make_shared<EngineCalibrateArgs>();
   auto* calibrate = cmd->add_subcommand(
       "calibrate", "solve the design-point calibration knobs and write the calibration file");
   calibrate->add_option("--engine", cal->engine, "engine document")->required();
   calibrate->add_option("--out", cal->out,
                         "calibration file to write (default: the document's calibration_file)");
-  calibrate->callback([&run, cal] { run = [cal] { return RunCalibrate(*cal); }; });
+  calibrate->callback([&run, cal] { run = [cal] { return RunEngineCalibrate(*cal); }; });
   cmd->callback([&run, &flags, args, calibrate] {
     if (calibrate->parsed()) return;
     run = [&flags, args] {

@@ -37,7 +37,7 @@ using Clock = std::chrono::steady_clock;
 using config::LaunchPlan;
 using config::LaunchPlanProcess;
 
-std::string Join(const std::vector<std::string>& words) {
+std::string ShellLine(const std::vector<std::string>& words) {
   std::string out;
   for (const auto& w : words) out += (out.empty() ? "" : " ") + config::ShellQuote(w);
   return out;
@@ -70,7 +70,7 @@ void PrintPlan(const LaunchPlan& plan) {
     for (const auto& [k, v] : p.environment) env += k + "=" + config::ShellQuote(v) + " ";
     std::printf("%-3d %-13s %-12s %-16s %-30s %5.3gs  %s%s\n", ++i, StageName(p.stage),
                 p.host.c_str(), p.role.c_str(), p.instance.c_str(), p.grace_period_s, env.c_str(),
-                Join(p.argv).c_str());
+                ShellLine(p.argv).c_str());
   }
 }
 
@@ -179,7 +179,7 @@ class Launcher {
         o.stop_with_parent = false;
         const auto status = ReapWithin(Spawn(o), std::chrono::seconds(60));
         if (!status || !WIFEXITED(*status) || WEXITSTATUS(*status) != 0) {
-          return "cannot copy the identities to " + host.name + " (" + Join(argv) + "): see " +
+          return "cannot copy the identities to " + host.name + " (" + ShellLine(argv) + "): see " +
                  o.stderr_path;
         }
       }

@@ -193,7 +193,7 @@ std::string RebaseMissionDocument(const std::string& text, const std::string& ai
   return text.substr(0, body) + out;
 }
 
-int Output(const ResultPaths& out, const job::LoadedStudy& loaded,
+int OutputPayloadRange(const ResultPaths& out, const job::LoadedStudy& loaded,
            const job::StudyResult& result) {
   const auto& study = *result.payload_range;
   const std::string aircraft_path = loaded.aircraft_ref.name();
@@ -332,13 +332,13 @@ int Run(const PayloadRangeArgs& args, const dds::CommonFlags& flags) {
                  result.kind.c_str());
     return kExitInvalid;
   }
-  return Output(args.out, loaded, result);
+  return OutputPayloadRange(args.out, loaded, result);
 }
 
 }  // namespace
 
 int WritePayloadRangeResult(const ResultPaths& paths, const job::LoadedStudy& loaded, const job::StudyResult& result) {
-  return Output(paths, loaded, result);
+  return OutputPayloadRange(paths, loaded, result);
 }
 
 void AddPayloadRangeCommand(CLI::App& app, const dds::CommonFlags& flags,

@@ -90,7 +90,7 @@ std::string Cell(bool has, double v, int prec) {
   return has ? text : "-";
 }
 
-int Output(const ResultPaths& out, const job::LoadedStudy& loaded, const job::StudyResult& result) {
+int OutputPerformance(const ResultPaths& out, const job::LoadedStudy& loaded, const job::StudyResult& result) {
   const auto& study = *result.performance;
   std::ostringstream csv;
   csv.precision(17);
@@ -210,13 +210,13 @@ int Run(const PerformanceArgs& args, const dds::CommonFlags& flags) {
                  result.kind.c_str());
     return kExitInvalid;
   }
-  return Output(args.out, loaded, result);
+  return OutputPerformance(args.out, loaded, result);
 }
 
 }  // namespace
 
 int WritePerformanceResult(const ResultPaths& paths, const job::LoadedStudy& loaded, const job::StudyResult& result) {
-  return Output(paths, loaded, result);
+  return OutputPerformance(paths, loaded, result);
 }
 
 void AddPerformanceCommand(CLI::App& app, const dds::CommonFlags& flags, std::function<int()>& run) {

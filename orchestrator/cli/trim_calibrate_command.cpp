@@ -91,7 +91,7 @@ std::string ReplaceTopLevelBlock(const std::string& text, const std::string& blo
 
 namespace {
 
-struct CalibrateArgs {
+struct TrimCalibrateArgs {
   std::string aircraft;
   std::string engine;
   std::string reference;
@@ -142,7 +142,7 @@ struct Fit {
   std::string failure;  // a point that did not evaluate
 };
 
-int RunCalibrate(const CalibrateArgs& args) {
+int RunTrimCalibrate(const TrimCalibrateArgs& args) {
   auto loaded = trim::LoadAircraftModel(args.aircraft);
   for (const auto& d : loaded.diagnostics) std::fprintf(stderr, "%s\n", d.ToString().c_str());
   if (!loaded.aircraft) return kExitInvalid;
@@ -397,7 +397,7 @@ std::string DragAreaCalibrationText(const DragAreaCalibrationBlock& b) {
 }
 
 void AddTrimCalibrateCommand(CLI::App& trim, std::function<int()>& run) {
-  auto args = std::make_shared<CalibrateArgs>();
+  auto args = std::make_shared<TrimCalibrateArgs>();
   auto* cmd = trim.add_subcommand(
       "calibrate", "tune the drag-area increment on measured fuel flow (trim -> engine chain)");
   cmd->add_option("--aircraft", args->aircraft, "aircraft document")->required();
@@ -423,7 +423,7 @@ void AddTrimCalibrateCommand(CLI::App& trim, std::function<int()>& run) {
   cmd->add_option("--out", args->out,
                   "write the drag_area_calibration block here (the aircraft document itself: replace "
                   "the block in place)");
-  cmd->callback([&run, args] { run = [args] { return RunCalibrate(*args); }; });
+  cmd->callback([&run, args] { run = [args] { return RunTrimCalibrate(*args); }; });
 }
 
 }  // namespace hector::cli

@@ -15,6 +15,7 @@ add_library(hector_common STATIC
   src/spawn.cpp
   src/input_check.cpp
   src/chunks.cpp
+  src/compute_pool.cpp
   ${PROJECT_BINARY_DIR}/generated/common/build_info.cpp)
 target_include_directories(hector_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hector_common PUBLIC spdlog::spdlog Threads::Threads PRIVATE OpenSSL::Crypto)

@@ -9,6 +9,7 @@
 #include <signal.h>
 
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -120,6 +121,59 @@ TEST(RunService, KilledReplicasMidMissionChangeNothing) {
     ASSERT_TRUE(code.has_value()) << "child " << i << " did not stop";
     EXPECT_EQ(*code, 0);
   }
+}
+
+// Issue 18 item 2: a replica set started with --threads 1 and one started with --threads 2 give
+// the same mission to the last bit (the parallel schedule, whose emissions requests carry a batch
+// of points that the two threads share).
+TEST(RunService, OneAndTwoComputeThreadsGiveTheSameMissionBitForBit) {
+  auto dir = MakeTempDir();
+  const std::string domain = std::to_string(TestDomain());
+  std::map<std::string, json> results;
+  for (const std::string threads : {"1", "2"}) {
+    auto ns = UniqueNamespace("threads" + threads);
+    std::vector<ChildProcess> children;
+    for (const std::string role : {"trim", "engine", "emissions"}) {
+      SpawnOptions so;
+      so.stderr_path = dir + "/" + role + "-" + threads + ".log";
+      children.push_back(ChildProcess::Spawn({BinPath("hector-" + role), "--domain-id", domain,
+                                              "--namespace", ns, "--threads", threads},
+                                             so));
+    }
+    SpawnOptions so;
+    so.stderr_path = dir + "/orchestrator-" + threads + ".log";
+    children.push_back(ChildProcess::Spawn({BinPath("hector-orchestrator"), "--domain-id", domain,
+                                            "--namespace", ns, "--threads", threads,
+                                            "--state-dir", dir + "/state-" + threads},
+                                           so));
+    const std::string out = dir + "/threads-" + threads + ".json";
+    auto r = RunCommand({BinPath("hector"), "run", Mission(), "--services", "existing",
+                         "--schedule", "parallel", "--quiet", "--domain-id", domain,
+                         "--namespace", ns, "--json", out},
+                        240s);
+    ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+    results[threads] = ReadJson(out);
+    for (auto& c : children) {
+      c.Signal(SIGTERM);
+      auto code = c.WaitFor(5s);
+      ASSERT_TRUE(code.has_value());
+      EXPECT_EQ(*code, 0);
+    }
+    std::ifstream log(dir + "/emissions-" + threads + ".log");
+    std::stringstream text;
+    text << log.rdbuf();
+    EXPECT_NE(text.str().find(threads + " compute thread(s)"), std::string::npos) << text.str();
+  }
+  auto& one = results["1"];
+  auto& two = results["2"];
+  ASSERT_EQ(one["converged"], true);
+  // Provenance names the instances and wall times: everything else is the physics.
+  one.erase("provenance");
+  two.erase("provenance");
+  for (auto* r : {&one, &two}) {
+    for (const char* key : {"wall_time_s", "run_id"}) r->erase(key);
+  }
+  EXPECT_EQ(one.dump(), two.dump());
 }
 
 }  // namespace

@@ -59,7 +59,13 @@ int RunService(int argc, char** argv, const ServiceSpec& spec) {
   CommonFlags flags;
   std::string instance_name;
   std::size_t queue_depth = WorkQueue::kDefaultCapacity;
+  unsigned threads = ComputePool::HardwareThreads();
   AddCommonFlags(app, flags);
+  app.add_option("--threads", threads,
+                 "compute threads a request's points are spread over (default: the host's "
+                 "hardware concurrency); results are bit-identical whatever the number")
+      ->check(CLI::Range(1u, 1024u))
+      ->capture_default_str();
   app.add_option("--queue-depth", queue_depth,
                  "requests waiting to be computed beyond which a request is answered kBusy at once "
                  "(the client tries another replica)")
@@ -106,7 +112,7 @@ int RunService(int argc, char** argv, const ServiceSpec& spec) {
 
   try {
     Participant participant(ToParticipantOptions(flags, spec.role, instance_id));
-    WorkQueue queue(queue_depth);
+    WorkQueue queue(queue_depth, threads);
     auto servers = spec.make_servers(participant, queue, instance_id);
 #ifdef HECTOR_TEST_HOOKS
     for (auto& s : servers) s->SetTestCrashAfter(test_crash_after);
@@ -128,8 +134,8 @@ int RunService(int argc, char** argv, const ServiceSpec& spec) {
         return load;
       });
       status.SetState(v1::kNodeReady);
-      spdlog::info("ready on domain {} namespace {} ({} request topic(s))", flags.domain_id,
-                   flags.namespace_name, servers.size());
+      spdlog::info("ready on domain {} namespace {} ({} request topic(s), {} compute thread(s))",
+                   flags.domain_id, flags.namespace_name, servers.size(), threads);
       shutdown.Wait();
       spdlog::info("signal {} received: stopping", shutdown.signal_number());
       status.SetState(v1::kNodeStopping);

@@ -6,8 +6,8 @@
 
 namespace hector::dds {
 
-WorkQueue::WorkQueue(std::size_t capacity)
-    : capacity_(capacity), load_since_(std::chrono::steady_clock::now()), thread_([this] { Run(); }) {}
+WorkQueue::WorkQueue(std::size_t capacity, unsigned threads)
+    : capacity_(capacity), pool_(threads), load_since_(std::chrono::steady_clock::now()), thread_([this] { Run(); }) {}
 
 WorkQueue::~WorkQueue() { Stop(); }
 

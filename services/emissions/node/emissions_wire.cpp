@@ -21,7 +21,7 @@ void AnswerAll(const v1::EmissionsRequest& request, v1::EmissionsReply& reply, c
 }  // namespace
 
 Status SolveEmissionsBatch(const CombustorModel& model, const v1::EmissionsRequest& request,
-                           v1::EmissionsReply& reply) {
+                           v1::EmissionsReply& reply, ComputePool* pool) {
   ChainOptions options;
   std::string why;
   const bool applied = ApplySolverOptions(request.options(), &options.equilibrium, &why);
@@ -39,8 +39,10 @@ Status SolveEmissionsBatch(const CombustorModel& model, const v1::EmissionsReque
     return bad;
   }
   reply.points().resize(request.points().size());
-  BatchStatus batch("not evaluated");
-  for (std::size_t i = 0; i < request.points().size(); ++i) {
+  // Points are independent (each carries its warm start; Evaluate is const): any thread may
+  // compute any of them.
+  std::vector<Status> statuses(request.points().size());
+  ForEachPoint(pool, request.points().size(), [&](std::size_t i) {
     const auto& in = request.points()[i];
     auto& out = reply.points()[i];
     const ChainInlet inlet{in.p3_Pa(), in.t3_K(), in.w3_kg_per_s(), in.fuel_flow_kg_per_s()};
@@ -51,8 +53,8 @@ Status SolveEmissionsBatch(const CombustorModel& model, const v1::EmissionsReque
       out.converged(false);
       out.summary(dds::SummaryToWire(v1::kTerminationFailure, 0, 0.0, 0.0, bad.message));
       out.status(dds::ToWire(bad));
-      batch.Add(bad);
-      continue;
+      statuses[i] = bad;
+      return;
     }
     const std::vector<double> warm(in.warm_start().begin(), in.warm_start().end());
     const auto t0 = std::chrono::steady_clock::now();
@@ -107,8 +109,10 @@ Status SolveEmissionsBatch(const CombustorModel& model, const v1::EmissionsReque
                                    r.summary.iterations, r.summary.final_residual, wall,
                                    r.summary.message));
     out.status(dds::ToWire(status));
-    batch.Add(status);
-  }
+    statuses[i] = std::move(status);
+  });
+  BatchStatus batch("not evaluated");
+  for (const auto& status : statuses) batch.Add(status);
   return batch.Result(request.points().size());
 }
 

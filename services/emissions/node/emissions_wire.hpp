@@ -3,6 +3,7 @@
 // hector-emissions and by `hector emissions --in-process`, so both give bit-identical results
 // for the same request.
 #include "emissions_msgs.h"
+#include "hector/common/compute_pool.hpp"
 #include "hector/common/status.hpp"
 #include "hector/emissions/reactor_chain.hpp"
 
@@ -16,6 +17,7 @@ namespace hector::emissions {
 /// iteration cap, options.tolerance -> the equilibrium composition tolerance (0 = defaults);
 /// wall_time_cap_s is not used (one point takes about 1.5 ms).
 Status SolveEmissionsBatch(const CombustorModel& model, const v1::EmissionsRequest& request,
-                           v1::EmissionsReply& reply);
+                           v1::EmissionsReply& reply,
+                        ComputePool* pool = nullptr);
 
 }  // namespace hector::emissions

@@ -100,7 +100,7 @@ int Main(int argc, char** argv) {
     std::vector<std::unique_ptr<dds::ServerBase>> servers;
     servers.push_back(std::make_unique<Server>(
         participant, queue, dds::topics::kEmissionsRequest, dds::topics::kEmissionsReply, instance,
-        [cache](const v1::EmissionsRequest& request, v1::EmissionsReply& reply) -> Status {
+        [cache, pool = &queue.pool()](const v1::EmissionsRequest& request, v1::EmissionsReply& reply) -> Status {
           if (request.points().empty()) return {StatusCode::kOk, "ready"};
           auto got = request.combustor().sha256().empty()
                          ? std::variant<CombustorPtr, Status>(Status{
@@ -112,7 +112,7 @@ int Main(int argc, char** argv) {
             for (auto& p : reply.points()) p.status(dds::ToWire(*s));
             return *s;
           }
-          return emissions::SolveEmissionsBatch(*std::get<CombustorPtr>(got), request, reply);
+          return emissions::SolveEmissionsBatch(*std::get<CombustorPtr>(got), request, reply, pool);
         }));
     auto thermo = std::make_shared<ThermoCache>(participant);
     servers.push_back(std::make_unique<EquilibriumServer>(

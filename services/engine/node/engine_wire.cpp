@@ -102,12 +102,13 @@ std::optional<Status> PrepareBatch(const Request& request, Reply& reply, Options
 }  // namespace
 
 Status SolveRatingBatch(const EngineModel& engine, const v1::EngineRatingRequest& request,
-                        v1::EngineRatingReply& reply) {
+                        v1::EngineRatingReply& reply, ComputePool* pool) {
   Options options;
-  std::string why;
   if (auto bad = PrepareBatch(request, reply, &options)) return *bad;
-  BatchStatus batch("not solved");
-  for (std::size_t i = 0; i < request.points().size(); ++i) {
+  // Points are independent (each carries its warm start): any thread may compute any of them.
+  std::vector<Status> statuses(request.points().size());
+  ForEachPoint(pool, request.points().size(), [&](std::size_t i) {
+    std::string why;
     const auto& in = request.points()[i];
     auto& out = reply.points()[i];
     const std::string at = PointPath(i);
@@ -153,17 +154,19 @@ Status SolveRatingBatch(const EngineModel& engine, const v1::EngineRatingRequest
       }
     }
     out.status(dds::ToWire(status));
-    batch.Add(status);
-  }
+    statuses[i] = std::move(status);
+  });
+  BatchStatus batch("not solved");
+  for (const auto& status : statuses) batch.Add(status);
   return batch.Result(request.points().size());
 }
 
 Status SolveEngineBatch(const EngineModel& engine, const v1::EngineRequest& request,
-                        v1::EngineReply& reply) {
+                        v1::EngineReply& reply, ComputePool* pool) {
   Options options;
   if (auto bad = PrepareBatch(request, reply, &options)) return *bad;
-  BatchStatus batch("not solved");
-  for (std::size_t i = 0; i < request.points().size(); ++i) {
+  std::vector<Status> statuses(request.points().size());
+  ForEachPoint(pool, request.points().size(), [&](std::size_t i) {
     const auto& in = request.points()[i];
     auto& out = reply.points()[i];
     Status status;
@@ -203,8 +206,10 @@ Status SolveEngineBatch(const EngineModel& engine, const v1::EngineRequest& requ
       }
     }
     out.status(dds::ToWire(status));
-    batch.Add(status);
-  }
+    statuses[i] = std::move(status);
+  });
+  BatchStatus batch("not solved");
+  for (const auto& status : statuses) batch.Add(status);
   return batch.Result(request.points().size());
 }
 

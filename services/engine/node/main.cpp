@@ -77,20 +77,20 @@ int Main(int argc, char** argv) {
     std::vector<std::unique_ptr<dds::ServerBase>> servers;
     servers.push_back(std::make_unique<Server>(
         participant, queue, dds::topics::kEngineRequest, dds::topics::kEngineReply, instance,
-        [cache](const v1::EngineRequest& request, v1::EngineReply& reply) -> Status {
+        [cache, pool = &queue.pool()](const v1::EngineRequest& request, v1::EngineReply& reply) -> Status {
           if (request.points().empty()) return {StatusCode::kOk, "ready"};
           Status status;
           const auto engine = EngineFor(*cache, request.engine(), request.points().size(), reply, status);
-          return engine ? engine::SolveEngineBatch(*engine, request, reply) : status;
+          return engine ? engine::SolveEngineBatch(*engine, request, reply, pool) : status;
         }));
     servers.push_back(std::make_unique<RatingServer>(
         participant, queue, dds::topics::kEngineRatingRequest, dds::topics::kEngineRatingReply,
         instance,
-        [cache](const v1::EngineRatingRequest& request, v1::EngineRatingReply& reply) -> Status {
+        [cache, pool = &queue.pool()](const v1::EngineRatingRequest& request, v1::EngineRatingReply& reply) -> Status {
           if (request.points().empty()) return {StatusCode::kOk, "ready"};
           Status status;
           const auto engine = EngineFor(*cache, request.engine(), request.points().size(), reply, status);
-          return engine ? engine::SolveRatingBatch(*engine, request, reply) : status;
+          return engine ? engine::SolveRatingBatch(*engine, request, reply, pool) : status;
         }));
     return servers;
   };

@@ -53,7 +53,7 @@ int Main(int argc, char** argv) {
     std::vector<std::unique_ptr<dds::ServerBase>> servers;
     servers.push_back(std::make_unique<Server>(
         participant, queue, dds::topics::kTrimRequest, dds::topics::kTrimReply, instance,
-        [cache](const v1::TrimRequest& request, v1::TrimReply& reply) -> Status {
+        [cache, pool = &queue.pool()](const v1::TrimRequest& request, v1::TrimReply& reply) -> Status {
           if (request.points().empty()) return {StatusCode::kOk, "ready"};
           auto got = request.aircraft().sha256().empty()
                          ? std::variant<std::shared_ptr<const trim::AircraftModel>, Status>(
@@ -66,7 +66,7 @@ int Main(int argc, char** argv) {
             return *s;
           }
           return trim::SolveTrimBatch(*std::get<std::shared_ptr<const trim::AircraftModel>>(got),
-                                      request, reply);
+                                      request, reply, pool);
         }));
     return servers;
   };

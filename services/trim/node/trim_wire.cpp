@@ -26,7 +26,7 @@ std::string OneLine(const std::string& lines) {
 }  // namespace
 
 Status SolveTrimBatch(const AircraftModel& aircraft, const v1::TrimRequest& request,
-                      v1::TrimReply& reply) {
+                      v1::TrimReply& reply, ComputePool* pool) {
   Options options;
   switch (request.inflow()) {
     case v1::kInflowUniform: options.rotor.inflow = InflowModel::kUniform; break;
@@ -49,8 +49,10 @@ Status SolveTrimBatch(const AircraftModel& aircraft, const v1::TrimRequest& requ
   }
 
   reply.points().resize(request.points().size());
-  BatchStatus batch("not trimmed");
-  for (std::size_t i = 0; i < request.points().size(); ++i) {
+  // Points are independent (each carries its warm start): any thread may compute any of them.
+  std::vector<Status> statuses(request.points().size());
+  ForEachPoint(pool, request.points().size(), [&](std::size_t i) {
+    std::string why;
     const auto& in = request.points()[i];
     auto& out = reply.points()[i];
     out.airspeed_m_per_s(in.airspeed_m_per_s());
@@ -127,8 +129,10 @@ Status SolveTrimBatch(const AircraftModel& aircraft, const v1::TrimRequest& requ
       }
     }
     out.status(dds::ToWire(status));
-    batch.Add(status);
-  }
+    statuses[i] = std::move(status);
+  });
+  BatchStatus batch("not trimmed");
+  for (const auto& status : statuses) batch.Add(status);
   return batch.Result(request.points().size());
 }
 

@@ -1,10 +1,17 @@
 #pragma once
-#include <CLI/CLI.hpp>
+// Light on purpose: no CLI11 and no Fast DDS headers, so a command that only reads these flags
+// (or passes them on) does not compile either (issue 18 item 5). AddCommonFlags and
+// ToParticipantOptions are defined in service_main.cpp; callers include <CLI/CLI.hpp> and
+// hector/dds/participant.hpp themselves where they use the results.
 #include <string>
 
-#include "hector/dds/participant.hpp"
+namespace CLI {
+class App;
+}
 
 namespace hector::dds {
+
+struct ParticipantOptions;
 
 /// Flags every hector executable takes (architecture §5), with HECTOR_* environment fallbacks.
 struct CommonFlags {

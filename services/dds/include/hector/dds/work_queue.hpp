@@ -7,10 +7,14 @@
 #include <mutex>
 #include <thread>
 
+#include "hector/common/compute_pool.hpp"
+
 namespace hector::dds {
 
-/// The one compute thread of a service process (parallelism comes from replicas). Listener
-/// callbacks only enqueue; jobs run in order. A job receives `shutting_down` = true when it is
+/// The request thread of a service process and its compute threads. Listener callbacks only
+/// enqueue; requests are taken in order, one at a time, and a request's points are spread over
+/// pool() (`--threads N`: the request thread and N-1 helpers), so one replica uses every core it
+/// is given and still answers bit-identically (hector/common/compute_pool.hpp). A job receives `shutting_down` = true when it is
 /// drained after Stop() so it can answer kShuttingDown instead of computing. The queue is
 /// bounded: TryPush refuses a job when `capacity` jobs already wait (the one running does not
 /// count), so a server answers kBusy at once instead of letting its backlog grow without limit.
@@ -18,7 +22,7 @@ class WorkQueue {
  public:
   using Job = std::function<void(bool shutting_down)>;
   static constexpr std::size_t kDefaultCapacity = 128;
-  explicit WorkQueue(std::size_t capacity = kDefaultCapacity);
+  explicit WorkQueue(std::size_t capacity = kDefaultCapacity, unsigned threads = 1);
   ~WorkQueue();
   /// Queues `job` whatever the backlog (readiness pings: tiny, bounded by the clients' ping rate).
   void Push(Job job);
@@ -26,6 +30,8 @@ class WorkQueue {
   /// After Stop() it runs the job at once with shutting_down = true and returns true.
   bool TryPush(Job job);
   std::size_t capacity() const { return capacity_; }
+  /// The compute threads the handlers spread a request's points over.
+  ComputePool& pool() { return pool_; }
   /// Jobs waiting now (not counting the one running).
   std::size_t queued() const;
   /// Stops intake, answers every queued job with shutting_down = true, joins the thread.
@@ -38,6 +44,7 @@ class WorkQueue {
   void Run();
   bool PushLocked(Job& job, bool bounded, std::unique_lock<std::mutex>& lock);
   std::size_t capacity_;
+  ComputePool pool_;
   mutable std::mutex mutex_;
   std::condition_variable cv_;
   std::deque<Job> jobs_;
