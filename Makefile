@@ -4,7 +4,7 @@ PRESET ?= dev
 BUILD_DIR := build
 CTEST_ARGS ?=
 
-.PHONY: deps build test demo lint clean package fuzz soak sanitize
+.PHONY: deps build test demo lint clean package fuzz soak sanitize bench
 
 deps:
 	./deploy/install-deps.sh
@@ -56,5 +56,14 @@ soak: build
 sanitize: deps
 	./tests/sanitize/run_sanitize.sh
 
+# One table of the numbers issue 18 is judged by (tests/bench/run_bench.sh): per-evaluation times
+# and callgrind instruction counts of every model, PATM/LEM in-process and through the services,
+# the round trip. Builds build-bench (bench preset: dev flags + HECTOR_BUILD_BENCHMARKS). Loopback,
+# DDS domain 26. Not part of make test.
+BENCH_REPEATS ?= 20
+BENCH_MISSION_RUNS ?= 3
+bench:
+	BENCH_REPEATS=$(BENCH_REPEATS) BENCH_MISSION_RUNS=$(BENCH_MISSION_RUNS) ./tests/bench/run_bench.sh
+
 clean:
-	rm -rf $(BUILD_DIR) build-asan build-tsan build-release build-fuzz
+	rm -rf $(BUILD_DIR) build-asan build-tsan build-release build-fuzz build-bench

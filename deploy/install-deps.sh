@@ -5,13 +5,16 @@
 #
 # Optional groups, installed only when asked for (never by `make test` or `make demo`):
 #   --fuzz   the libFuzzer toolchain of `make fuzz` (issue 17 item 4)
+#   --bench  valgrind, for the instruction counts of `make bench` (issue 18 item 6)
 set -euo pipefail
 
 want_fuzz=0
+want_bench=0
 for arg in "$@"; do
   case "$arg" in
     --fuzz) want_fuzz=1 ;;
-    *) echo "install-deps: unknown option '$arg' (known: --fuzz)" >&2; exit 2 ;;
+    --bench) want_bench=1 ;;
+    *) echo "install-deps: unknown option '$arg' (known: --fuzz, --bench)" >&2; exit 2 ;;
   esac
 done
 
@@ -51,6 +54,13 @@ if [[ $want_fuzz -eq 1 ]]; then
     # libomp-16-dev because Debian's SUNDIALS CMake package asks for OpenMP, which clang finds
     # only with LLVM's runtime
     clang-16 libclang-rt-16-dev llvm-16 libomp-16-dev
+  )
+fi
+
+if [[ $want_bench -eq 1 ]]; then
+  packages+=(
+    # callgrind: instruction counts per model evaluation (valgrind/callgrind.h client requests)
+    valgrind
   )
 fi
 

@@ -113,8 +113,21 @@ hector_gtest(security_test integration DOMAIN 65 LOCK TIMEOUT 600
              SOURCES integration/security_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(security_test hector hector-trim hector-engine hector-emissions hector-orchestrator)
 
-# Benchmarks: separate executables, run by hand (docs/benchmarks.md), never a ctest.
+# Benchmarks: separate executables, run by hand or by `make bench` (docs/benchmarks.md), never a
+# ctest. hector-model-bench: every model's per-evaluation cost, timed and under callgrind.
 if(HECTOR_BUILD_BENCHMARKS)
+add_executable(hector-model-bench bench/model_bench.cpp)
+target_link_libraries(hector-model-bench PRIVATE hector_trim_config hector_trim_core
+  hector_engine_config hector_engine_core hector_emissions_config hector_emissions_core)
+target_compile_definitions(hector-model-bench PRIVATE HECTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Callgrind's client requests (valgrind/callgrind.h, package valgrind: install-deps.sh --bench);
+# without them --callgrind is refused and the timings still run.
+include(CheckIncludeFileCXX)
+check_include_file_cxx(valgrind/callgrind.h HECTOR_HAVE_CALLGRIND)
+if(HECTOR_HAVE_CALLGRIND)
+  target_compile_definitions(hector-model-bench PRIVATE HECTOR_HAVE_CALLGRIND=1)
+endif()
+hector_target_warnings(hector-model-bench)
 add_executable(hector-rpc-bench bench/rpc_bench.cpp)
 target_link_libraries(hector-rpc-bench PRIVATE hector_test_support hector_dds)
 hector_target_warnings(hector-rpc-bench)
