@@ -36,4 +36,7 @@ hector_fuzz_target(requests requests_fuzz.cpp hector_trim_node hector_trim_confi
                    hector_engine_node hector_engine_config hector_emissions_node
                    hector_emissions_config)
 hector_fuzz_target(result_codec result_codec_fuzz.cpp hector_mission_job hector_mission_report)
-hector_scale_test_timeouts()
+# Defined by tests/CMakeLists.txt; the fuzz preset builds this directory alone (no tests there).
+if(COMMAND hector_scale_test_timeouts)
+  hector_scale_test_timeouts()
+endif()
