@@ -13,9 +13,13 @@ build: deps
 	cmake --preset $(PRESET)
 	cmake --build --preset $(PRESET)
 
+# -j3 with the dds_processes resource (tests/CMakeLists.txt): two multi-process tests at once
+# (they mostly wait) beside one single-process test.
+TEST_JOBS ?= 3
 test: build
 	./tests/support/clean_shm.sh
-	cd $(BUILD_DIR) && ctest --no-tests=error --output-on-failure -j2 -L 'unit|integration|validation' $(CTEST_ARGS)
+	cd $(BUILD_DIR) && ctest --no-tests=error --output-on-failure -j$(TEST_JOBS) \
+	  --resource-spec-file ctest-resources.json -L 'unit|integration|validation' $(CTEST_ARGS)
 
 # The .deb is built from the release preset: no tests, no fault-injection flags (HECTOR_TEST_HOOKS).
 package: deps

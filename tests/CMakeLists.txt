@@ -40,9 +40,19 @@ function(hector_scale_test_timeouts)
   endforeach()
 endfunction()
 
+# Multi-process tests (LOCK below) hold one slot of the ctest resource `dds_processes`; `make test`
+# passes the resource spec written here (HECTOR_TEST_DDS_SLOTS slots, default 2), so at most that
+# many run at once, beside the single-process tests. They wait on discovery, leases and replies far
+# more than they compute (the first three measured: 46 s wall, 3 s of CPU), so two at once on 2
+# cores cost no test its margins (issue 18 item 5: most of `make test` was these tests one by one).
+# A plain `ctest` without --resource-spec-file ignores the groups (runs them as -j allows).
+set(HECTOR_TEST_DDS_SLOTS 2 CACHE STRING "Multi-process tests make test runs at once")
+file(WRITE ${PROJECT_BINARY_DIR}/ctest-resources.json
+     "{\"version\": {\"major\": 1, \"minor\": 0}, \"local\": [{\"dds_processes\": [{\"id\": \"0\", \"slots\": ${HECTOR_TEST_DDS_SLOTS}}]}]}\n")
+
 # hector_gtest(NAME LABEL [DOMAIN N] [LOCK] [SERIAL] SOURCES... LIBS...)
 # Integration tests get a DDS domain of their own (1..99), the pid directory, a cleared Fast DDS
-# environment and the dds fixtures; LOCK serializes multi-process tests on 2 cores; SERIAL runs
+# environment and the dds fixtures; LOCK bounds how many multi-process tests run at once (above); SERIAL runs
 # the tests alone (RUN_SERIAL), for wall-clock bounds of the services that unrelated CPU-bound
 # tests running beside them would otherwise eat into.
 function(hector_gtest name label)
@@ -64,7 +74,7 @@ function(hector_gtest name label)
     list(APPEND props FIXTURES_REQUIRED dds)
   endif()
   if(T_LOCK)
-    list(APPEND props RESOURCE_LOCK dds_processes)
+    list(APPEND props RESOURCE_GROUPS dds_processes:1)
   endif()
   if(T_SERIAL)
     list(APPEND props RUN_SERIAL TRUE)
@@ -84,7 +94,7 @@ hector_gtest(bad_input_test unit TIMEOUT 240 SOURCES robustness/bad_input_test.c
                   hector_emissions_node hector_emissions_config)
 # Issue 18 item 2: the compute pool of `--threads N` and the batch solvers' bit-identity under it.
 hector_gtest(compute_threads_test unit TIMEOUT 120 SOURCES unit/compute_threads_test.cpp
-             LIBS hector_trim_node hector_trim_config hector_engine_node hector_engine_config
+             LIBS hector_dds hector_trim_node hector_trim_config hector_engine_node hector_engine_config
                   hector_emissions_node hector_emissions_config)
 hector_gtest(dependency_rule_test unit SOURCES unit/dependency_rule_test.cpp)
 hector_gtest(cli_validate_test unit SOURCES unit/cli_validate_test.cpp)
@@ -168,7 +178,7 @@ add_test(NAME integration.Launch.LocalStartFailureRestartLimitAndStop
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/launch_local_test.sh
                  ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} 27)
 set_tests_properties(integration.Launch.LocalStartFailureRestartLimitAndStop PROPERTIES
-  LABELS integration TIMEOUT 180 RESOURCE_LOCK dds_processes FIXTURES_REQUIRED dds)
+  LABELS integration TIMEOUT 180 RESOURCE_GROUPS dds_processes:1 FIXTURES_REQUIRED dds)
 add_test(NAME integration.MultiHost.PeersProfileDiscoversMoreThanFourParticipantsWithoutMulticast
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/peers_discovery_test.sh
                  ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR} 23)

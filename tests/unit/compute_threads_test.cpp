@@ -14,6 +14,7 @@
 #include "engine_msgsPubSubTypes.h"
 #include "engine_wire.hpp"
 #include "hector/common/compute_pool.hpp"
+#include "hector/dds/work_queue.hpp"
 #include "hector/emissions/combustor_loader.hpp"
 #include "hector/engine/engine_loader.hpp"
 #include "hector/trim/aircraft_loader.hpp"
@@ -83,6 +84,42 @@ TEST(ComputePool, ABodysExceptionReachesTheCallerAfterTheOthersFinished) {
   std::atomic<int> n{0};
   pool.ForEach(10, [&](std::size_t) { ++n; });
   EXPECT_EQ(n.load(), 10);
+}
+
+// The services' work queue with two request threads (trim, engine, emissions: --threads 2): two
+// requests are computed at once, a full queue still refuses, and Stop() answers what waits.
+TEST(WorkQueue, TwoWorkersRunTwoRequestsAtOnceAndStopDrainsTheRest) {
+  dds::WorkQueue queue(2, 2, 2);
+  EXPECT_EQ(queue.workers(), 2u);
+  std::atomic<int> running{0};
+  std::atomic<bool> both{false};
+  std::atomic<bool> release{false};
+  auto blocker = [&](bool shutting_down) {
+    ASSERT_FALSE(shutting_down);
+    if (++running == 2) both = true;
+    while (!release.load()) std::this_thread::yield();
+  };
+  queue.Push(blocker);
+  queue.Push(blocker);
+  for (int k = 0; k < 200000 && !both.load(); ++k) std::this_thread::yield();
+  EXPECT_TRUE(both.load()) << "the second request waited for the first";
+  // Both workers busy: two may wait, the third is refused (kBusy at the server).
+  std::atomic<int> drained{0};
+  auto count_drained = [&](bool shutting_down) { drained += shutting_down ? 1 : 0; };
+  EXPECT_TRUE(queue.TryPush(count_drained));
+  EXPECT_TRUE(queue.TryPush(count_drained));
+  EXPECT_FALSE(queue.TryPush(count_drained));
+  EXPECT_EQ(queue.queued(), 2u);
+  std::thread stopper([&] { queue.Stop(); });
+  // Once intake has stopped, TryPush answers at once (shutting down) instead of refusing.
+  std::atomic<int> answered_at_once{0};
+  auto probe = [&](bool shutting_down) { answered_at_once += shutting_down ? 1 : 0; };
+  while (!queue.TryPush(probe)) std::this_thread::yield();
+  EXPECT_EQ(answered_at_once.load(), 1);
+  release = true;
+  stopper.join();
+  EXPECT_EQ(drained.load(), 2) << "the waiting requests are answered shutting down";
+  EXPECT_EQ(queue.jobs_done(), 4u);
 }
 
 // Wall times are the only fields that may differ between two runs of the same request.

@@ -112,7 +112,7 @@ int RunService(int argc, char** argv, const ServiceSpec& spec) {
 
   try {
     Participant participant(ToParticipantOptions(flags, spec.role, instance_id));
-    WorkQueue queue(queue_depth, threads);
+    WorkQueue queue(queue_depth, threads, spec.concurrent_requests ? threads : 1);
     auto servers = spec.make_servers(participant, queue, instance_id);
 #ifdef HECTOR_TEST_HOOKS
     for (auto& s : servers) s->SetTestCrashAfter(test_crash_after);

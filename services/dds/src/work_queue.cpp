@@ -2,12 +2,17 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <exception>
 
 namespace hector::dds {
 
-WorkQueue::WorkQueue(std::size_t capacity, unsigned threads)
-    : capacity_(capacity), pool_(threads), load_since_(std::chrono::steady_clock::now()), thread_([this] { Run(); }) {}
+WorkQueue::WorkQueue(std::size_t capacity, unsigned threads, unsigned workers)
+    : capacity_(capacity), pool_(threads), load_since_(std::chrono::steady_clock::now()) {
+  workers = std::max(workers, 1u);
+  threads_.reserve(workers);
+  for (unsigned i = 0; i < workers; ++i) threads_.emplace_back([this] { Run(); });
+}
 
 WorkQueue::~WorkQueue() { Stop(); }
 
@@ -42,11 +47,13 @@ std::size_t WorkQueue::queued() const {
 void WorkQueue::Stop() {
   {
     std::lock_guard lock(mutex_);
-    if (stopping_ && !thread_.joinable()) return;
     stopping_ = true;
   }
   cv_.notify_all();
-  if (thread_.joinable()) thread_.join();
+  std::lock_guard join(join_mutex_);  // Stop() from the destructor after an explicit Stop()
+  for (auto& t : threads_) {
+    if (t.joinable()) t.join();
+  }
 }
 
 double WorkQueue::TakeLoad() {
@@ -55,7 +62,7 @@ double WorkQueue::TakeLoad() {
   load_since_ = now;
   auto busy = busy_ns_.exchange(0);
   if (span <= 0) return 0.0;
-  double load = static_cast<double>(busy) / static_cast<double>(span);
+  double load = static_cast<double>(busy) / (static_cast<double>(span) * static_cast<double>(threads_.size()));
   return load > 1.0 ? 1.0 : load;
 }
 

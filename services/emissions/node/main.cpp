@@ -23,38 +23,36 @@ namespace {
 using CombustorPtr = std::shared_ptr<const emissions::CombustorModel>;
 
 /// Parsed combustor models by document hash (bounded like the document cache).
-class CombustorCache {
- public:
-  explicit CombustorCache(dds::Participant& participant) : documents_(participant) {}
-  std::variant<CombustorPtr, Status> Get(const v1::ModelRef& ref) {
-    if (auto it = parsed_.find(ref.sha256()); it != parsed_.end()) return it->second;
-    auto got = documents_.Get(ref);
-    if (auto* s = std::get_if<Status>(&got)) return *s;
-    const auto& doc = *std::get<std::shared_ptr<const dds::ModelDocument>>(got);
-    auto loaded =
-        emissions::ParseResolvedCombustor(ref.name() + "@" + ref.sha256().substr(0, 12), doc.text);
-    if (!loaded.ok()) {
-      std::string why;
-      for (const auto& d : loaded.diagnostics) why += (why.empty() ? "" : "; ") + d.ToString();
-      return Status{StatusCode::kBadRequest, "combustor model does not load: " + why};
-    }
-    if (parsed_.size() >= 32) parsed_.erase(parsed_.begin());
-    auto model = std::make_shared<const emissions::CombustorModel>(*loaded.model);
-    parsed_[ref.sha256()] = model;
-    return model;
-  }
+using CombustorCache = dds::ParsedModelCache<emissions::CombustorModel>;
 
- private:
-  dds::ModelCache documents_;
-  std::map<std::string, CombustorPtr> parsed_;
-};
+dds::ParsedModelCache<emissions::CombustorModel>::Parse ParseCombustor() {
+  return [](const v1::ModelRef& ref, const dds::ModelDocument& doc) -> std::variant<CombustorPtr, Status> {
+            auto loaded =
+                emissions::ParseResolvedCombustor(ref.name() + "@" + ref.sha256().substr(0, 12), doc.text);
+            if (!loaded.ok()) {
+              std::string why;
+              for (const auto& d : loaded.diagnostics) why += (why.empty() ? "" : "; ") + d.ToString();
+              return Status{StatusCode::kBadRequest, "combustor model does not load: " + why};
+            }
+            return std::make_shared<const emissions::CombustorModel>(*loaded.model);
+          };
+}
 
 using ThermoPtr = std::shared_ptr<const emissions::ThermoDatabase>;
 
-/// Parsed thermo data by document hash.
+/// Thermo data by hash: the reference is checked before the cache is asked.
 class ThermoCache {
  public:
-  explicit ThermoCache(dds::Participant& participant) : documents_(participant) {}
+  explicit ThermoCache(dds::Participant& participant)
+      : parsed_(participant, 8,
+                [](const v1::ModelRef& ref, const dds::ModelDocument& doc) -> std::variant<ThermoPtr, Status> {
+                  try {
+                    return std::make_shared<const emissions::ThermoDatabase>(emissions::ThermoDatabase::Parse(
+                        doc.text, ref.name() + "@" + ref.sha256().substr(0, 12)));
+                  } catch (const std::exception& e) {
+                    return Status{StatusCode::kBadRequest, std::string("thermo data do not parse: ") + e.what()};
+                  }
+                }) {}
   std::variant<ThermoPtr, Status> Get(const v1::ModelRef& ref) {
     if (ref.sha256().empty()) {
       return Status{StatusCode::kBadRequest,
@@ -64,24 +62,11 @@ class ThermoCache {
       return Status{StatusCode::kBadRequest,
                     "the thermo model reference has kind '" + ref.kind() + "' (expected 'thermo')"};
     }
-    if (auto it = parsed_.find(ref.sha256()); it != parsed_.end()) return it->second;
-    auto got = documents_.Get(ref);
-    if (auto* s = std::get_if<Status>(&got)) return *s;
-    const auto& doc = *std::get<std::shared_ptr<const dds::ModelDocument>>(got);
-    try {
-      auto db = std::make_shared<const emissions::ThermoDatabase>(emissions::ThermoDatabase::Parse(
-          doc.text, ref.name() + "@" + ref.sha256().substr(0, 12)));
-      if (parsed_.size() >= 8) parsed_.erase(parsed_.begin());
-      parsed_[ref.sha256()] = db;
-      return db;
-    } catch (const std::exception& e) {
-      return Status{StatusCode::kBadRequest, std::string("thermo data do not parse: ") + e.what()};
-    }
+    return parsed_.Get(ref);
   }
 
  private:
-  dds::ModelCache documents_;
-  std::map<std::string, ThermoPtr> parsed_;
+  dds::ParsedModelCache<emissions::ThermoDatabase> parsed_;
 };
 
 int Main(int argc, char** argv) {
@@ -94,9 +79,10 @@ int Main(int argc, char** argv) {
   spec.role = "emissions";
   spec.description =
       "hector emissions service (four-zone stirred-reactor chain, NOx kinetics; equilibrium)";
+  spec.concurrent_requests = true;
   spec.make_servers = [](dds::Participant& participant, dds::WorkQueue& queue,
                          const std::string& instance) {
-    auto cache = std::make_shared<CombustorCache>(participant);
+    auto cache = std::make_shared<CombustorCache>(participant, 32, ParseCombustor());
     std::vector<std::unique_ptr<dds::ServerBase>> servers;
     servers.push_back(std::make_unique<Server>(
         participant, queue, dds::topics::kEmissionsRequest, dds::topics::kEmissionsReply, instance,

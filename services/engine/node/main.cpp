@@ -19,33 +19,20 @@ namespace {
 using EnginePtr = std::shared_ptr<const engine::EngineModel>;
 
 /// Designed engine models by document hash (bounded like the document cache).
-class EngineCache {
- public:
-  explicit EngineCache(dds::Participant& participant) : documents_(participant) {}
-  std::variant<EnginePtr, Status> Get(const v1::ModelRef& ref) {
-    if (auto it = parsed_.find(ref.sha256()); it != parsed_.end()) return it->second;
-    auto got = documents_.Get(ref);
-    if (auto* s = std::get_if<Status>(&got)) return *s;
-    const auto& doc = *std::get<std::shared_ptr<const dds::ModelDocument>>(got);
-    auto loaded = engine::ParseEngineModel(ref.name() + "@" + ref.sha256().substr(0, 12), doc.text);
-    if (!loaded.engine) {
-      std::string why;
-      for (const auto& d : loaded.diagnostics) why += (why.empty() ? "" : "; ") + d.ToString();
-      return Status{StatusCode::kBadRequest, "engine document does not load: " + why};
-    }
-    if (parsed_.size() >= 32) parsed_.erase(parsed_.begin());
-    auto model = std::make_shared<const engine::EngineModel>(std::move(*loaded.engine));
-    parsed_[ref.sha256()] = model;
-    return model;
-  }
+using EngineCache = dds::ParsedModelCache<engine::EngineModel>;
 
- private:
-  dds::ModelCache documents_;
-  std::map<std::string, EnginePtr> parsed_;
-};
+dds::ParsedModelCache<engine::EngineModel>::Parse ParseEngine() {
+  return [](const v1::ModelRef& ref, const dds::ModelDocument& doc) -> std::variant<EnginePtr, Status> {
+            auto loaded = engine::ParseEngineModel(ref.name() + "@" + ref.sha256().substr(0, 12), doc.text);
+            if (!loaded.engine) {
+              std::string why;
+              for (const auto& d : loaded.diagnostics) why += (why.empty() ? "" : "; ") + d.ToString();
+              return Status{StatusCode::kBadRequest, "engine document does not load: " + why};
+            }
+            return std::make_shared<const engine::EngineModel>(std::move(*loaded.engine));
+          };
+}
 
-/// The engine a request names; when it cannot be had, every point of the reply carries the status
-/// and `status` is set (the request is answered, never dropped).
 template <class Reply>
 EnginePtr EngineFor(EngineCache& cache, const v1::ModelRef& ref, std::size_t points, Reply& reply,
                     Status& status) {
@@ -71,9 +58,10 @@ int Main(int argc, char** argv) {
   dds::ServiceSpec spec;
   spec.role = "engine";
   spec.description = "hector engine service (turboshaft gas path with component maps)";
+  spec.concurrent_requests = true;
   spec.make_servers = [](dds::Participant& participant, dds::WorkQueue& queue,
                          const std::string& instance) {
-    auto cache = std::make_shared<EngineCache>(participant);
+    auto cache = std::make_shared<EngineCache>(participant, 32, ParseEngine());
     std::vector<std::unique_ptr<dds::ServerBase>> servers;
     servers.push_back(std::make_unique<Server>(
         participant, queue, dds::topics::kEngineRequest, dds::topics::kEngineReply, instance,

@@ -15,31 +15,20 @@
 namespace hector {
 namespace {
 
-/// Parsed aircraft models by document hash (bounded like the document cache).
-class AircraftCache {
- public:
-  explicit AircraftCache(dds::Participant& participant) : documents_(participant) {}
-  std::variant<std::shared_ptr<const trim::AircraftModel>, Status> Get(const v1::ModelRef& ref) {
-    if (auto it = parsed_.find(ref.sha256()); it != parsed_.end()) return it->second;
-    auto got = documents_.Get(ref);
-    if (auto* s = std::get_if<Status>(&got)) return *s;
-    const auto& doc = *std::get<std::shared_ptr<const dds::ModelDocument>>(got);
-    auto loaded = trim::ParseAircraftModel(ref.name() + "@" + ref.sha256().substr(0, 12), doc.text);
-    if (!loaded.aircraft) {
-      std::string why;
-      for (const auto& d : loaded.diagnostics) why += (why.empty() ? "" : "; ") + d.ToString();
-      return Status{StatusCode::kBadRequest, "aircraft document does not load: " + why};
-    }
-    if (parsed_.size() >= 32) parsed_.erase(parsed_.begin());
-    auto model = std::make_shared<const trim::AircraftModel>(*loaded.aircraft);
-    parsed_[ref.sha256()] = model;
-    return model;
-  }
+using AircraftPtr = std::shared_ptr<const trim::AircraftModel>;
 
- private:
-  dds::ModelCache documents_;
-  std::map<std::string, std::shared_ptr<const trim::AircraftModel>> parsed_;
-};
+/// Parsed aircraft models by document hash (bounded like the document cache).
+dds::ParsedModelCache<trim::AircraftModel>::Parse ParseAircraft() {
+  return [](const v1::ModelRef& ref, const dds::ModelDocument& doc) -> std::variant<AircraftPtr, Status> {
+            auto loaded = trim::ParseAircraftModel(ref.name() + "@" + ref.sha256().substr(0, 12), doc.text);
+            if (!loaded.aircraft) {
+              std::string why;
+              for (const auto& d : loaded.diagnostics) why += (why.empty() ? "" : "; ") + d.ToString();
+              return Status{StatusCode::kBadRequest, "aircraft document does not load: " + why};
+            }
+            return std::make_shared<const trim::AircraftModel>(*loaded.aircraft);
+          };
+}
 
 int Main(int argc, char** argv) {
   using Server = dds::RequestServer<v1::TrimRequest, v1::TrimRequestPubSubType, v1::TrimReply,
@@ -47,16 +36,17 @@ int Main(int argc, char** argv) {
   dds::ServiceSpec spec;
   spec.role = "trim";
   spec.description = "hector trim service (Bo 105 blade-element rotor, 6-DOF trim)";
+  spec.concurrent_requests = true;
   spec.make_servers = [](dds::Participant& participant, dds::WorkQueue& queue,
                          const std::string& instance) {
-    auto cache = std::make_shared<AircraftCache>(participant);
+    auto cache = std::make_shared<dds::ParsedModelCache<trim::AircraftModel>>(participant, 32, ParseAircraft());
     std::vector<std::unique_ptr<dds::ServerBase>> servers;
     servers.push_back(std::make_unique<Server>(
         participant, queue, dds::topics::kTrimRequest, dds::topics::kTrimReply, instance,
         [cache, pool = &queue.pool()](const v1::TrimRequest& request, v1::TrimReply& reply) -> Status {
           if (request.points().empty()) return {StatusCode::kOk, "ready"};
           auto got = request.aircraft().sha256().empty()
-                         ? std::variant<std::shared_ptr<const trim::AircraftModel>, Status>(
+                         ? std::variant<AircraftPtr, Status>(
                                Status{StatusCode::kBadRequest,
                                       "the request names no aircraft (ModelRef.sha256 is empty)"})
                          : cache->Get(request.aircraft());
@@ -65,7 +55,7 @@ int Main(int argc, char** argv) {
             for (auto& p : reply.points()) p.status(dds::ToWire(*s));
             return *s;
           }
-          return trim::SolveTrimBatch(*std::get<std::shared_ptr<const trim::AircraftModel>>(got),
+          return trim::SolveTrimBatch(*std::get<AircraftPtr>(got),
                                       request, reply, pool);
         }));
     return servers;

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <list>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -69,6 +70,49 @@ class ModelCache {
   RpcChannel<v1::ModelRequest, v1::ModelRequestPubSubType, v1::ModelReply,
              v1::ModelReplyPubSubType>
       channel_;
+};
+
+/// Parsed models by document hash over a ModelCache: what a service computes with. Safe to use
+/// from several request threads at once (`--threads`): the map is guarded, a miss fetches and
+/// parses outside the lock (two threads missing the same hash at once may both parse it; the first
+/// stored wins and both answers are the same model), and the oldest entry goes beyond `capacity`.
+template <class Model>
+class ParsedModelCache {
+ public:
+  using Ptr = std::shared_ptr<const Model>;
+  /// Parses a fetched document: the model, or the status every point of the request gets.
+  using Parse = std::function<std::variant<Ptr, Status>(const v1::ModelRef&, const ModelDocument&)>;
+  ParsedModelCache(Participant& participant, std::size_t capacity, Parse parse)
+      : documents_(participant), capacity_(capacity), parse_(std::move(parse)) {}
+
+  std::variant<Ptr, Status> Get(const v1::ModelRef& ref) {
+    {
+      std::lock_guard lock(mutex_);
+      if (auto it = parsed_.find(ref.sha256()); it != parsed_.end()) return it->second;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    auto got = documents_.Get(ref);
+    std::variant<Ptr, Status> parsed = Status{};
+    if (auto* s = std::get_if<Status>(&got)) {
+      parsed = *s;
+    } else {
+      parsed = parse_(ref, *std::get<std::shared_ptr<const ModelDocument>>(got));
+    }
+    NoteNotComputeTime(std::chrono::steady_clock::now() - t0);  // not the model's per-point cost
+    if (auto* s = std::get_if<Status>(&parsed)) return *s;
+    std::lock_guard lock(mutex_);
+    if (auto it = parsed_.find(ref.sha256()); it != parsed_.end()) return it->second;
+    if (parsed_.size() >= capacity_) parsed_.erase(parsed_.begin());
+    parsed_.emplace(ref.sha256(), std::get<Ptr>(parsed));
+    return parsed;
+  }
+
+ private:
+  ModelCache documents_;
+  std::size_t capacity_;
+  Parse parse_;
+  std::mutex mutex_;
+  std::map<std::string, Ptr> parsed_;
 };
 
 }  // namespace hector::dds

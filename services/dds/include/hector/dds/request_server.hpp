@@ -2,6 +2,7 @@
 #include <csignal>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <exception>
@@ -27,6 +28,19 @@
 #include "hector/dds/type_support.hpp"
 
 namespace hector::dds {
+
+namespace detail {
+/// Time the current request spent on one-off work that is not the model's (fetching and parsing a
+/// model document on a cache miss): RequestServer leaves it out of `compute_ns`, so the per-point
+/// cost a replica publishes — by which clients weigh replicas — is not inflated for good by its
+/// first request (a replica that looks slower is chosen less and would never dilute it).
+inline thread_local std::int64_t t_not_compute_ns = 0;
+}  // namespace detail
+
+/// Called by a handler's helper (ParsedModelCache) on the request's thread.
+inline void NoteNotComputeTime(std::chrono::nanoseconds spent) {
+  detail::t_not_compute_ns += spent.count();
+}
 
 /// Counters of one request server.
 struct ServerCounters {
@@ -204,6 +218,7 @@ class RequestServer final : public ServerBase {
       status = {StatusCode::kTimeout, "request expired in the queue of " + instance_};
     } else {
       auto t0 = std::chrono::steady_clock::now();
+      detail::t_not_compute_ns = 0;
       try {
         status = handler_(request, reply);
       } catch (const std::exception& e) {
@@ -211,9 +226,11 @@ class RequestServer final : public ServerBase {
       } catch (...) {
         status = {StatusCode::kFailed, "server error: unknown exception"};
       }
-      counters_.compute_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                  std::chrono::steady_clock::now() - t0)
-                                  .count();
+      counters_.compute_ns += std::max<std::int64_t>(
+          0, std::chrono::duration_cast<std::chrono::nanoseconds>(
+                 std::chrono::steady_clock::now() - t0)
+                     .count() -
+                 detail::t_not_compute_ns);
       if constexpr (requires { request.points(); }) {
         counters_.points += request.points().size();
       } else {

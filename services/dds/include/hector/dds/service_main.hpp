@@ -20,6 +20,11 @@ struct ServiceSpec {
   std::function<std::vector<std::unique_ptr<ServerBase>>(Participant&, WorkQueue&,
                                                          const std::string& instance_id)>
       make_servers;
+  /// True: the work queue takes as many requests at once as `--threads` (the handlers and their
+  /// model caches are safe for that: trim, engine, emissions); false: one at a time, in order
+  /// (the orchestrator, whose job handlers expect it). Either way a request's points spread over
+  /// the compute threads.
+  bool concurrent_requests = false;
   /// Optional extra flags of this executable (registered before parsing).
   std::function<void(CLI::App&)> add_flags;
   /// Optional, after parsing and before the participant exists: the instance id to use, given the
