@@ -27,6 +27,7 @@
 #include "hector/dds/model_store.hpp"
 #include "hector/dds/service_main.hpp"
 #include "hector/dds/topic_writer.hpp"
+#include "dds_ports.hpp"
 #include "mission_job.hpp"
 #include "study_job.hpp"
 #include "job_msgsPubSubTypes.h"

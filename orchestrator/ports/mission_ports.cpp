@@ -1,4 +1,4 @@
-#include "mission_ports.hpp"
+#include "dds_ports.hpp"
 
 #include <algorithm>
 #include <stdexcept>
