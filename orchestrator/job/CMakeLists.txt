@@ -9,3 +9,6 @@ target_link_libraries(hector_mission_job PUBLIC hector_orchestrator_ports hector
   hector_emissions_config hector_emissions_node hector_proto
   nlohmann_json::nlohmann_json)
 hector_target_warnings(hector_mission_job)
+# Unity build (issue 18 item 5): the seven sources share the protobuf result/study schemas and the
+# model headers (~115k preprocessed lines each); two batches parse them twice instead of seven times.
+set_target_properties(hector_mission_job PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)

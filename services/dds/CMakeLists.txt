@@ -26,3 +26,6 @@ target_include_directories(hector_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_link_libraries(hector_dds PUBLIC hector_common hector_idl fastrtps fastcdr CLI11::CLI11
                                  nlohmann_json::nlohmann_json)
 hector_target_warnings(hector_dds)
+# Unity build (issue 18 item 5): every source parses the Fast DDS headers (~100k lines); batches
+# of 6 parse them three times instead of seventeen.
+set_target_properties(hector_dds PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
