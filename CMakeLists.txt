@@ -109,6 +109,15 @@ elseif(HECTOR_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 
+# Unity builds (issue 18 item 5): libraries whose sources share heavy headers (the generated DDS
+# types, the document schemas, GeographicLib) compile in batches, each batch parsing them once.
+# Not protoc's output (every .pb.cc defines the same file-static tables) nor the engine and
+# emissions cores (each source keeps its own number formatting for its messages). The hector CLI,
+# hector_dds and hector_mission_job set theirs beside their sources.
+foreach(_unity_target hector_idl hector_config hector_mission_core hector_common)
+  set_target_properties(${_unity_target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+endforeach()
+
 hector_check_core_links()
 
 # `make package`: a .deb of the executables, profiles, data, the Python module and the systemd
