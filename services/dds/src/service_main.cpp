@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <exception>
+#include <mutex>
 #include <thread>
 
 #include "hector/common/errors.hpp"
@@ -117,8 +118,12 @@ int RunService(int argc, char** argv, const ServiceSpec& spec) {
 #ifdef HECTOR_TEST_HOOKS
     for (auto& s : servers) s->SetTestCrashAfter(test_crash_after);
 #endif
+    // The status thread reads the servers' counters; the shutdown below deletes the servers while
+    // it still beats (found by TSan: a heartbeat read a server's vptr during its destructor).
+    std::mutex servers_mutex;
     {
       NodeStatusPublisher status(participant, [&] {
+        std::lock_guard lock(servers_mutex);
         NodeStatusPublisher::Load load;
         load.load = queue.TakeLoad();
         load.queued_requests = queue.queued();
@@ -152,7 +157,12 @@ int RunService(int argc, char** argv, const ServiceSpec& spec) {
                      c.dropped_by_filter.load(), c.answered.load(), c.shutting_down.load(),
                      c.busy.load(), c.write_failures.load());
       }
-      servers.clear();  // readers first, writers after their acknowledgments
+      std::vector<std::unique_ptr<ServerBase>> closing;
+      {
+        std::lock_guard lock(servers_mutex);
+        closing.swap(servers);  // the heartbeats from now on count no server
+      }
+      closing.clear();  // readers first, writers after their acknowledgments
     }
   } catch (const ConfigError& e) {
     spdlog::error("{}", e.what());
