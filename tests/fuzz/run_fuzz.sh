@@ -8,11 +8,15 @@
 #
 #   FUZZ_SECONDS=60 FUZZ_TARGETS="chunks documents" FUZZ_BUILD_JOBS=1 tests/fuzz/run_fuzz.sh
 #   FUZZ_SKIP_BUILD=1   use build-fuzz as it is
+#   FUZZ_TIMEOUT=25     seconds one input may take before it is a timeout finding (every hector
+#                       input takes well under 1 s; on a machine loaded ~6x per core a 158-byte
+#                       launch document once took 11 s inside ASan's allocator, 0.39 s when replayed)
 set -uo pipefail
 
 root=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$root"
 seconds=${FUZZ_SECONDS:-60}
+timeout_s=${FUZZ_TIMEOUT:-25}
 targets=${FUZZ_TARGETS:-"chunks documents requests result_codec"}
 build=build-fuzz
 # The committed corpus stays small (make test replays it; the repository carries it): after the
@@ -55,13 +59,13 @@ for t in $targets; do
   before=$(ls "$crashes" | wc -l)
   started=$SECONDS
   # New inputs go to $new (the first directory); the committed corpus is read only here.
-  "$exe" -max_total_time="$seconds" -max_len="$(max_len "$t")" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
+  "$exe" -max_total_time="$seconds" -max_len="$(max_len "$t")" -timeout="$timeout_s" -rss_limit_mb=2048 -malloc_limit_mb=1024 \
     -print_final_stats=1 -artifact_prefix="$crashes/" "$new" "$corpus" >"$log_dir/$t.log" 2>&1
   rc=$?
   ran=$((SECONDS - started))  # shorter than asked when the target stopped at a finding
   # Minimise committed corpus + new inputs into a fresh directory, then replace the corpus.
   min=$(mktemp -d /tmp/hector-fuzz-min-XXXXXX)
-  if "$exe" -merge=1 -max_len="$(max_len "$t")" -timeout=10 -rss_limit_mb=2048 "$min" "$corpus" "$new" \
+  if "$exe" -merge=1 -max_len="$(max_len "$t")" -timeout="$timeout_s" -rss_limit_mb=2048 "$min" "$corpus" "$new" \
        >"$log_dir/$t.merge.log" 2>&1 && [[ $(ls "$min" | wc -l) -gt 0 ]]; then
     rm -f "$corpus"/*
     total=0
