@@ -125,6 +125,10 @@ class Model:
     def start_job(self, a, on_done):
         """A job as a generator of request waves: each wave's requests are in flight together."""
         def waves():
+            for _ in range(a.passes):
+                yield from mission()
+
+        def mission():
             if a.schedule == "sequential":
                 engine_per_it = a.engine_points / a.iterations
                 flight_ratio = (a.trim_points / a.iterations) / engine_per_it
@@ -204,7 +208,7 @@ def main():
     p.add_argument("--hosts", default="1,2,8,32,128")
     p.add_argument("--cores", type=int, default=2, help="cores per host")
     p.add_argument("--study", choices=["sweep", "payload-range"], default="sweep")
-    p.add_argument("--jobs", type=int, default=0, help="missions of the study (default: 200 sweep, 44 payload-range)")
+    p.add_argument("--jobs", type=int, default=0, help="jobs of the study (default: 200 sweep missions, 11 payload-range points)")
     p.add_argument("--concurrency", type=int, default=0, help="jobs at once (default: 8 x hosts)")
     p.add_argument("--schedule", choices=["sequential", "parallel"], default="sequential")
     p.add_argument("--discovery", choices=["simple", "server"], default="simple")
@@ -233,13 +237,15 @@ def main():
     p.add_argument("--validate", action="store_true")
     a = p.parse_args()
     if not a.jobs:
-        a.jobs = 200 if a.study == "sweep" else 44
-    # a PATM-like job (PATM provenance); the payload-range study's missions are shorter
-    # (103-155 segments: 2910 trim / 6078 engine points over its 44 missions)
+        a.jobs = 200 if a.study == "sweep" else 11
+    # a sweep job: one PATM (its provenance: 633 trim, 1063 engine, 1065 emissions points over 3
+    # fuel iterations). A payload-range job: one of the paper study's 11 points, whose 4 missions
+    # (shortest, first guess, two secant steps) run one after the other; 2910 trim / 6078 engine
+    # points over its 44 missions, no emissions.
     if a.study == "sweep":
-        a.trim_points, a.engine_points, a.emissions_points, a.iterations = 633, 1063, 1065, 3
+        a.trim_points, a.engine_points, a.emissions_points, a.iterations, a.passes = 633, 1063, 1065, 3, 1
     else:
-        a.trim_points, a.engine_points, a.emissions_points, a.iterations = 66, 138, 0.1, 1
+        a.trim_points, a.engine_points, a.emissions_points, a.iterations, a.passes = 66, 138, 0, 1, 4
 
     if a.validate:
         # The measured rows (docs/benchmarks.md, "Job server"): the 12-mission PATM sweep on ONE
@@ -252,7 +258,7 @@ def main():
         return
 
     base = None
-    print(f"{a.study}, {a.jobs} missions, {a.schedule} schedule, {a.cores} cores per host, "
+    print(f"{a.study}, {a.jobs} jobs x {a.passes} mission(s), {a.schedule} schedule, {a.cores} cores per host, "
           f"discovery {a.discovery}")
     print("| hosts | concurrency | study | speed-up | discovery ready | discovery messages | orchestrator busy | host-0 link busy | cores busy |")
     print("|---|---|---|---|---|---|---|---|---|")
