@@ -221,8 +221,6 @@ def main():
                    help="client CPU per request: 1 / 35,217 requests/s at 64 in flight")
     p.add_argument("--server-request-us", type=float, default=28.4,
                    help="service CPU per request (taken as the client's: same decode/encode work)")
-    p.add_argument("--mission-loop-us", type=float, default=0.0,
-                   help="orchestrator CPU per segment outside the requests (not measured: 0)")
     p.add_argument("--latency-us", type=float, default=100.0, help="one-way LAN latency (assumed)")
     p.add_argument("--bandwidth-Bps", type=float, default=125e6, help="host 0's link (1 Gb/s, assumed)")
     p.add_argument("--request-bytes", type=float, default=120.0, help="per point (TrimPointRequest + header share)")
@@ -248,13 +246,14 @@ def main():
         a.trim_points, a.engine_points, a.emissions_points, a.iterations, a.passes = 66, 138, 0, 1, 4
 
     if a.validate:
-        # The measured rows (docs/benchmarks.md, "Job server"): the 12-mission PATM sweep on ONE
-        # 2-core host, concurrency 8, 1 and 2 replicas per service: 9.92 s and 8.82 s.
+        # The one-host rows to hold against a measurement (docs/benchmarks.md, "Speed"): the
+        # 12-mission PATM sweep (data/studies/patm-sweep.textproto) on ONE 2-core host,
+        # concurrency 8, 1 and 2 replicas per service.
         a.jobs, a.concurrency = 12, 8
         for reps in (1, 2):
             t, m = run_study(a, 1, reps)
-            print(f"12-mission sweep, 1 host, {reps} replica(s): model {t:.2f} s "
-                  f"(measured {'9.92' if reps == 1 else '8.82'} s); cores busy {m.cores[0].busy:.1f} s·core")
+            print(f"12-mission sweep, 1 host, {reps} replica(s) of each service: model {t:.2f} s; "
+                  f"cores busy {m.cores[0].busy:.1f} s·core, {m.requests} requests")
         return
 
     base = None
