@@ -118,8 +118,10 @@ hector_gtest(trim_service_test integration DOMAIN 13 LOCK TIMEOUT 120
 add_dependencies(trim_service_test hector-trim hector)
 
 # DDS Security (issue 16 item 4): security init, roles on a secure bus, encryption on the wire
-# between two network namespaces (needs root, which CI has; fails saying so otherwise).
-hector_gtest(security_test integration DOMAIN 65 LOCK TIMEOUT 600
+# between two network namespaces (needs root, which CI has; fails saying so otherwise). SERIAL:
+# SecureBus.Roles runs the hector CLI's fixed discovery windows (2 s for the roles to be ready),
+# which the handshakes of a secure bus overrun when other multi-process tests share the cores.
+hector_gtest(security_test integration DOMAIN 65 LOCK SERIAL TIMEOUT 600
              SOURCES integration/security_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(security_test hector hector-trim hector-engine hector-emissions hector-orchestrator)
 
