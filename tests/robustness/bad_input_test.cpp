@@ -292,6 +292,32 @@ TEST(BadInput, EmissionsAndEquilibriumSolverCapsAreBounded) {
 
 // Fuzz finding (tests/fuzz/crashes/requests/ubsan-engine-wall-time-5.6e23-s): the trim and engine
 // caps are bounded too; a wall time of 5.6e23 s overflowed the engine's deadline (UB).
+// Found by fuzzing (tests/fuzz/crashes/requests/slow-rating-search-past-its-wall-time-cap): a
+// rating point runs up to ~50 off-design solves, and the request's wall-time cap bounded each one,
+// not the point — a tolerance no solve can meet (2e-314) and a 0.1 s cap took 2.4 s per point
+// under ASan. The cap now bounds the whole search, and the answer says the cap stopped it.
+TEST(BadInput, ARatingPointStopsAtTheRequestsWallTimeCap) {
+  auto engine = engine::LoadEngineModel(SourcePath("data/engines/allison-250-c20b.textproto"));
+  ASSERT_TRUE(engine.engine);
+  v1::EngineRatingRequest request;
+  request.options().tolerance(1e-300);
+  request.options().wall_time_cap_s(0.1);
+  v1::EngineRatingPoint r;
+  r.rating("take-off");
+  request.points().push_back(r);
+  v1::EngineRatingReply reply;
+  engine::SolveRatingBatch(*engine.engine, request, reply);
+  ASSERT_EQ(reply.points().size(), 1u);
+  const auto& p = reply.points()[0];
+  EXPECT_NE(p.status().code(), v1::kOk);
+  EXPECT_NE(p.status().message().find("wall-time cap of 0.1 s reached in the power-available search"),
+            std::string::npos)
+      << p.status().message();
+  // The point's own wall time (the reply carries it) is the cap, not a multiple of it; the slack
+  // is one off-design Newton iteration past the deadline and the machine's load.
+  EXPECT_LT(p.point().summary().wall_time_s(), 0.1 + 0.5) << p.status().message();
+}
+
 TEST(BadInput, TrimAndEngineSolverCapsAreBounded) {
   auto aircraft = trim::LoadAircraftModel(SourcePath("data/aircraft/bo105.textproto"));
   auto engine = engine::LoadEngineModel(SourcePath("data/engines/allison-250-c20b.textproto"));

@@ -619,9 +619,25 @@ PowerAvailable SolvePowerAvailable(const EngineModel& m, const AmbientCondition&
   const double omega = 2.0 * kPi * m.definition.output_shaft_rpm / 60.0;
   const double torque_lim = limits.torque_N_m;
   std::optional<std::vector<double>> warm = warm_start;
+  // The wall-time cap bounds the whole search, not each of its up to ~50 off-design solves (a
+  // fuzzed rating request with a tolerance of 2e-314 and a 0.1 s cap took 2.4 s per point): each
+  // solve gets what is left, and none starts after the deadline.
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(options.max_wall_time_s));
+  bool out_of_time = false;
   // g(P) = the largest of the limit ratios minus one; increasing with power.
   auto g = [&](double p, EngineResult* r, std::string* which) {
-    *r = SolveOffDesign(m, ambient, p, options, warm);
+    const double left_s = std::chrono::duration<double>(deadline - Clock::now()).count();
+    if (left_s <= 0.0) {
+      out_of_time = true;
+      *r = EngineResult{};
+      r->summary.status = Summary::Status::kNoConvergence;
+      r->summary.message = "wall-time cap reached";
+      return std::numeric_limits<double>::quiet_NaN();
+    }
+    Options capped = options;
+    capped.max_wall_time_s = std::min(options.max_wall_time_s, left_s);
+    *r = SolveOffDesign(m, ambient, p, capped, warm);
     if (!r->converged()) return std::numeric_limits<double>::quiet_NaN();
     warm = r->unknowns;
     const auto& s = r->state;
@@ -633,6 +649,15 @@ PowerAvailable SolvePowerAvailable(const EngineModel& m, const AmbientCondition&
     const double torque = p / omega;
     if (torque / torque_lim - 1.0 > v) { v = torque / torque_lim - 1.0; *which = "torque"; }
     return v;
+  };
+  // A search that ends without its limit says so, and why when the cap cut it short.
+  auto fail = [&](Summary::Status status, const std::string& message, int evals) {
+    out.summary.status = status;
+    out.summary.message = out_of_time ? "wall-time cap of " + Num(options.max_wall_time_s) +
+                                            " s reached in the power-available search; " + message
+                                      : message;
+    out.summary.iterations = evals;
+    return out;
   };
   double p_lo = 0.0, g_lo = -1.0;
   // First guess: the design power at the same corrected power, P delta sqrt(theta) (against the
@@ -663,10 +688,7 @@ PowerAvailable SolvePowerAvailable(const EngineModel& m, const AmbientCondition&
     ++evals;
   }
   if (!std::isfinite(gv)) {
-    out.summary.status = Summary::Status::kFailure;
-    out.summary.message = "no converged point to start from: " + r.summary.message;
-    out.summary.iterations = evals;
-    return out;
+    return fail(Summary::Status::kFailure, "no converged point to start from: " + r.summary.message, evals);
   }
   // Inside the limits below a power that does not converge: bisect between them for a converged
   // point at or past a limit (the limit lies below where the solve stops converging).
@@ -689,19 +711,13 @@ PowerAvailable SolvePowerAvailable(const EngineModel& m, const AmbientCondition&
       if (hi - lo < 1e-6 * hi) break;
     }
     if (gv < 0.0) {
-      out.summary.status = Summary::Status::kNoConvergence;
-      out.summary.message = "the engine does not converge above " + Num(lo) +
-                            " W, inside every limit there";
-      out.summary.iterations = evals;
-      return out;
+      return fail(Summary::Status::kNoConvergence, "the engine does not converge above " + Num(lo) +
+                            " W, inside every limit there", evals);
     }
   }
   double p_hi = p, g_hi = gv;
   if (g_hi < 0.0) {
-    out.summary.status = Summary::Status::kNoConvergence;
-    out.summary.message = "no limit reached up to " + Num(p_hi) + " W";
-    out.summary.iterations = evals;
-    return out;
+    return fail(Summary::Status::kNoConvergence, "no limit reached up to " + Num(p_hi) + " W", evals);
   }
   if (p_lo == 0.0) {
     // Search downwards for the lower end.
@@ -715,10 +731,7 @@ PowerAvailable SolvePowerAvailable(const EngineModel& m, const AmbientCondition&
     }
     g_lo = gl;
     if (!std::isfinite(g_lo) || g_lo >= 0.0) {
-      out.summary.status = Summary::Status::kNoConvergence;
-      out.summary.message = "could not bracket the limit";
-      out.summary.iterations = evals;
-      return out;
+      return fail(Summary::Status::kNoConvergence, "could not bracket the limit", evals);
     }
   }
   // Illinois regula falsi on g.
@@ -746,8 +759,7 @@ PowerAvailable SolvePowerAvailable(const EngineModel& m, const AmbientCondition&
     out.summary.status = Summary::Status::kConverged;
     out.summary.message = "limit " + which + " reached";
   } else {
-    out.summary.status = Summary::Status::kNoConvergence;
-    out.summary.message = "regula falsi did not close on the limit";
+    fail(Summary::Status::kNoConvergence, "regula falsi did not close on the limit", evals);
   }
   out.shaft_power_W = pm;
   out.limiting = which;
