@@ -213,10 +213,10 @@ def main():
     p.add_argument("--schedule", choices=["sequential", "parallel"], default="sequential")
     p.add_argument("--discovery", choices=["simple", "server"], default="simple")
     # measured inputs (docs/benchmarks.md; make bench, hector-rpc-bench, the discovery bench)
-    p.add_argument("--trim-us", type=float, default=470.0, help="warm trim, make bench")
-    p.add_argument("--engine-us", type=float, default=40.5, help="warm engine point, make bench")
-    p.add_argument("--chain-us", type=float, default=298.0, help="warm reactor chain, make bench")
-    p.add_argument("--rtt-us", type=float, default=231.0, help="loopback round trip, 1 in flight")
+    p.add_argument("--trim-us", type=float, default=467.0, help="warm trim, make bench")
+    p.add_argument("--engine-us", type=float, default=40.4, help="warm engine point, make bench")
+    p.add_argument("--chain-us", type=float, default=295.0, help="warm reactor chain, make bench")
+    p.add_argument("--rtt-us", type=float, default=140.0, help="loopback round trip, 1 in flight (make bench)")
     p.add_argument("--orch-request-us", type=float, default=28.4,
                    help="client CPU per request: 1 / 35,217 requests/s at 64 in flight")
     p.add_argument("--server-request-us", type=float, default=28.4,
