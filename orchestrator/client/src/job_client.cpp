@@ -12,6 +12,7 @@
 #include <deque>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <string_view>
 #include <thread>
@@ -139,6 +140,7 @@ struct JobClient::Impl {
   std::deque<v2::JobPointEvent> points;
   std::uint64_t seq = 0;
   int progress_writers = 0;  // orchestrators' progress writers matched
+  std::optional<std::chrono::steady_clock::time_point> first_writer_at;  // when the first matched
   std::vector<std::string> refusals;
   std::unique_ptr<Reader<v2::JobProgress, v2::JobProgressPubSubType>> progress_reader;
   std::unique_ptr<Reader<v2::JobPointEvent, v2::JobPointEventPubSubType>> point_reader;
@@ -173,6 +175,7 @@ struct JobClient::Impl {
           {
             std::lock_guard lock(mutex);
             progress_writers = writers;
+            if (writers > 0 && !first_writer_at) first_writer_at = std::chrono::steady_clock::now();
           }
           cv.notify_all();
         });
@@ -197,11 +200,21 @@ struct JobClient::Impl {
                                   "Fast DDS: " + read_only_reason + ")");
   }
 
-  /// Read-only: the last progress sample of `job`, waiting up to 2 s for the orchestrators'
-  /// progress writers to deliver their history.
+  /// Read-only: the last progress sample of `job`. A fresh participant first has to discover the
+  /// orchestrators' progress writers (on a secure bus: authenticate them too) and receive their
+  /// history, so this waits for the job until a progress writer has been matched for 1 s (its
+  /// history arrives right after the match), at most 10 s in all. A fixed 2 s from the start was
+  /// too short for DDS Security's handshakes (SecureBus.Roles: "no job … in the progress topic").
   std::optional<JobStatus> Latest(const std::string& job) {
+    using Clock = std::chrono::steady_clock;
+    const auto cap = Clock::now() + std::chrono::seconds(10);
     std::unique_lock lock(mutex);
-    cv.wait_for(lock, std::chrono::seconds(2), [&] { return latest.count(job) != 0; });
+    while (latest.count(job) == 0) {
+      const auto now = Clock::now();
+      if (now >= cap) break;
+      if (first_writer_at && now - *first_writer_at >= std::chrono::seconds(1)) break;
+      cv.wait_for(lock, std::chrono::milliseconds(50));
+    }
     auto it = latest.find(job);
     if (it == latest.end()) return std::nullopt;
     return FromWire(it->second.second.info());
