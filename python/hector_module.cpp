@@ -374,11 +374,7 @@ class Client {
     std::vector<client::JobStatus> all;
     {
       py::gil_scoped_release release;
-      if (session_->jobs->Orchestrators(std::chrono::milliseconds(3000)).empty()) {
-        throw client::JobError("kUnavailable", "no hector-orchestrator answered in namespace '" +
-                                                   session_->participant->options().namespace_name +
-                                                   "' within 3 s");
-      }
+      session_->jobs->RequireOrchestrators();
       all = session_->jobs->List();
     }
     py::list out;

@@ -113,10 +113,7 @@ int StatusCommand(const JobArgs& args, const dds::CommonFlags& flags) {
       }
       return kExitOk;
     }
-    if (jobs.Orchestrators(std::chrono::milliseconds(3000)).empty()) {
-      throw client::JobError("kUnavailable", "no hector-orchestrator answered in namespace '" +
-                                                 participant->options().namespace_name + "' within 3 s");
-    }
+    jobs.RequireOrchestrators();
     const auto all = jobs.List();
     if (args.json) {
       Json j;

@@ -110,9 +110,9 @@ class Executor final : public orchestrator::JobExecutor {
     ports::DdsTrimPort trim(participant_, job.aircraft_ref, job.aircraft->power.engine_count, po);
     ports::DdsEnginePort engine(participant_, job.engine_ref, po);
     ports::DdsEmissionsPort emissions(participant_, job.combustor_refs, po);
-    RequireReplicas({{"trim", [&](std::size_t n, Ms w) { return trim.client().WaitForReplicas(n, w); }},
-                     {"engine", [&](std::size_t n, Ms w) { return engine.client().WaitForReplicas(n, w); }},
-                     {"emissions", [&](std::size_t n, Ms w) { return emissions.client().WaitForReplicas(n, w); }}});
+    RequireReplicas({{"trim", WaitOn(trim.client())},
+                     {"engine", WaitOn(engine.client())},
+                     {"emissions", WaitOn(emissions.client())}});
     auto options = job.options;
     options.cancel = context.cancel;
     v1::MissionProgress p;
@@ -203,7 +203,14 @@ class Executor final : public orchestrator::JobExecutor {
 
   /// Waits up to --replica-wait for a ready replica behind each client; throws naming every
   /// one without.
-  using ReplicaWait = std::function<bool(std::size_t, Ms)>;
+  struct ReplicaWait {
+    std::function<bool(std::size_t, Ms)> ready;
+    std::function<std::string()> report;  // why not (RequestClient::ReadinessReport)
+  };
+  template <class Client>
+  static ReplicaWait WaitOn(Client& c) {
+    return {[&c](std::size_t n, Ms w) { return c.WaitForReplicas(n, w); }, [&c] { return c.ReadinessReport(); }};
+  }
   /// At least one ready replica of each client's role (else the job fails with the roles
   /// missing), then up to --expect-replicas of each within the same wait: a set started with N
   /// replicas is used whole, not by whichever replica answered its first ping (a job that
@@ -211,13 +218,17 @@ class Executor final : public orchestrator::JobExecutor {
   void RequireReplicas(const std::vector<std::pair<std::string, ReplicaWait>>& clients) const {
     const Ms wait(static_cast<long>(settings_.replica_wait_s * 1000));
     std::string missing;
-    for (const auto& [name, ready] : clients) {
-      if (!ready(1, wait)) missing += " " + name;
+    std::string reports;
+    for (const auto& [name, w] : clients) {
+      if (!w.ready(1, wait)) {
+        missing += " " + name;
+        reports += "; " + name + ": " + w.report();
+      }
     }
     if (missing.empty() && settings_.expect_replicas > 1) {
       const auto n = static_cast<std::size_t>(settings_.expect_replicas);
-      for (const auto& [name, ready] : clients) {
-        if (!ready(n, wait)) {
+      for (const auto& [name, w] : clients) {
+        if (!w.ready(n, wait)) {
           spdlog::warn("fewer than {} ready replicas of {} within {} s: the job goes on with fewer", n,
                        name, settings_.replica_wait_s);
         }
@@ -226,7 +237,7 @@ class Executor final : public orchestrator::JobExecutor {
     if (!missing.empty()) {
       throw std::runtime_error("no ready replica of:" + missing + " in namespace '" +
                                participant_.options().namespace_name + "' within " +
-                               std::to_string(static_cast<int>(settings_.replica_wait_s)) + " s");
+                               std::to_string(static_cast<int>(settings_.replica_wait_s)) + " s" + reports);
     }
   }
 
@@ -244,10 +255,10 @@ class Executor final : public orchestrator::JobExecutor {
     if (study.needs_emissions) emissions.emplace(participant_, study.combustor_refs, po);
     // Power available travels on its own topic pair (hector/v1/engine/rating/*), its own client.
     std::vector<std::pair<std::string, ReplicaWait>> needed = {
-        {"trim", [&](std::size_t n, Ms w) { return trim.client().WaitForReplicas(n, w); }},
-        {"engine", [&](std::size_t n, Ms w) { return engine.client().WaitForReplicas(n, w); }},
-        {"engine(rating)", [&](std::size_t n, Ms w) { return engine.rating_client().WaitForReplicas(n, w); }}};
-    if (emissions) needed.push_back({"emissions", [&](std::size_t n, Ms w) { return emissions->client().WaitForReplicas(n, w); }});
+        {"trim", WaitOn(trim.client())},
+        {"engine", WaitOn(engine.client())},
+        {"engine(rating)", WaitOn(engine.rating_client())}};
+    if (emissions) needed.push_back({"emissions", WaitOn(emissions->client())});
     RequireReplicas(needed);
     const auto begun = std::chrono::steady_clock::now();
     auto on_progress = [&](int done, int total) {

@@ -12,8 +12,8 @@
 // callgrind reports divided by that number is the cost of one evaluation — a number that does
 // not depend on the machine's load.
 //
-// Cases: trim_warm, trim_cold (Bo 105, 2200 kg, 0/30/60/90 kt; warm = the converged controls
-// 5 kt slower), engine_warm, engine_cold (250-C20B, 95…15 % power, SLS and 1500 m ISA+20; warm =
+// Cases: trim_warm, trim_retrim, trim_cold (Bo 105, 2200 kg, 0/30/60/90 kt; warm = the converged
+// controls 5 kt slower; retrim = those of the same point 1 % heavier, a fuel-burn iteration), engine_warm, engine_cold (250-C20B, 95…15 % power, SLS and 1500 m ISA+20; warm =
 // the point 2 % lower in power), equilibrium (HP, Jet-A/air, 18 species, phi 0.3…1.2, cold),
 // chain_warm, chain_cold (the four-zone chain at the 250-C20B take-off inlet, foca-approx).
 #if HECTOR_HAVE_CALLGRIND
@@ -24,6 +24,7 @@
 #endif
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -136,8 +137,10 @@ int main(int argc, char** argv) {
   const auto& ac = *aircraft.aircraft;
   const auto& eng = *engine.engine;
 
-  auto trim_case = [&](bool warm) {
-    return [&ac, warm] {
+  // warm: the converged controls 5 kt slower; retrim: those of the same point 1 % heavier (the
+  // next fuel-burn iteration of a mission segment).
+  auto trim_case = [&](bool warm, bool retrim = false) {
+    return [&ac, warm, retrim] {
       std::vector<Evaluation> out;
       const hector::trim::Options o;
       for (double kt : {0.0, 30.0, 60.0, 90.0}) {
@@ -147,7 +150,11 @@ int main(int argc, char** argv) {
         std::optional<hector::trim::Controls> start;
         if (warm) {
           auto prev = fc;
-          prev.airspeed_m_per_s = std::max(0.0, kt - 5.0) * hector::units::kMetresPerSecondPerKnot;
+          if (retrim) {
+            prev.gross_mass_kg *= 1.01;
+          } else {
+            prev.airspeed_m_per_s = std::max(0.0, kt - 5.0) * hector::units::kMetresPerSecondPerKnot;
+          }
           start = hector::trim::Trim(ac, prev, o).controls;
         }
         out.push_back([&ac, fc, o, start] {
@@ -217,6 +224,7 @@ int main(int argc, char** argv) {
 
   const std::vector<Case> cases = {
       {"trim_warm", "Bo 105 trim, warm (controls 5 kt slower), 0-90 kt", trim_case(true)},
+      {"trim_retrim", "Bo 105 trim, warm (controls of the point 1 % heavier), 0-90 kt", trim_case(true, true)},
       {"trim_cold", "Bo 105 trim, cold, 0-90 kt", trim_case(false)},
       {"engine_warm", "250-C20B off-design, warm (2 % less power), 95-15 %", engine_case(true)},
       {"engine_cold", "250-C20B off-design, cold, 95-15 %", engine_case(false)},

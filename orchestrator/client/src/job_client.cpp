@@ -141,6 +141,7 @@ struct JobClient::Impl {
   std::uint64_t seq = 0;
   int progress_writers = 0;  // orchestrators' progress writers matched
   std::optional<std::chrono::steady_clock::time_point> first_writer_at;  // when the first matched
+  std::optional<std::chrono::steady_clock::time_point> last_writer_at;   // when the count last grew
   std::vector<std::string> refusals;
   std::unique_ptr<Reader<v2::JobProgress, v2::JobProgressPubSubType>> progress_reader;
   std::unique_ptr<Reader<v2::JobPointEvent, v2::JobPointEventPubSubType>> point_reader;
@@ -174,6 +175,7 @@ struct JobClient::Impl {
         [this](int writers) {
           {
             std::lock_guard lock(mutex);
+            if (writers > progress_writers) last_writer_at = std::chrono::steady_clock::now();
             progress_writers = writers;
             if (writers > 0 && !first_writer_at) first_writer_at = std::chrono::steady_clock::now();
           }
@@ -218,6 +220,23 @@ struct JobClient::Impl {
     auto it = latest.find(job);
     if (it == latest.end()) return std::nullopt;
     return FromWire(it->second.second.info());
+  }
+
+  /// Read-only: waits until `n` progress writers are matched and the last of them has been for
+  /// 1 s (a writer's history arrives right after its match), at most 10 s in all: a list from
+  /// the progress topic read before then misses jobs (SecureBus.Roles: `status` listed none).
+  void AwaitProgressHistory(std::size_t n) {
+    using Clock = std::chrono::steady_clock;
+    const auto cap = Clock::now() + std::chrono::seconds(10);
+    std::unique_lock lock(mutex);
+    for (;;) {
+      const auto now = Clock::now();
+      if (now >= cap) return;
+      if (progress_writers >= static_cast<int>(n) && last_writer_at && now - *last_writer_at >= std::chrono::seconds(1)) {
+        return;
+      }
+      cv.wait_for(lock, std::chrono::milliseconds(50));
+    }
   }
 
   /// One command to `target`; throws JobError unless the reply is kOk (or `accept` accepts it).
@@ -289,6 +308,16 @@ std::vector<std::string> JobClient::Orchestrators(std::chrono::milliseconds wait
   }
   auto ready = c.ReadyReplicas();
   std::sort(ready.begin(), ready.end());
+  return ready;
+}
+
+std::vector<std::string> JobClient::RequireOrchestrators() {
+  auto ready = Orchestrators(impl_->options.orchestrator_wait);
+  if (ready.empty()) {
+    throw JobError("kUnavailable", "no hector-orchestrator answered in namespace '" +
+                                       impl_->participant.options().namespace_name + "' within " +
+                                       std::to_string(impl_->options.orchestrator_wait.count() / 1000) + " s");
+  }
   return ready;
 }
 
@@ -375,7 +404,8 @@ JobStatus JobClient::Status(const std::string& job) {
 std::vector<JobStatus> JobClient::List() {
   std::vector<JobStatus> out;
   if (!impl_->client) {  // read-only: every job the progress topic knows, newest first per orchestrator
-    Orchestrators(std::chrono::milliseconds(2000), std::chrono::milliseconds(1500));
+    const auto ready = Orchestrators(std::chrono::milliseconds(2000), std::chrono::milliseconds(1500));
+    impl_->AwaitProgressHistory(std::max<std::size_t>(ready.size(), 1));
     std::lock_guard lock(impl_->mutex);
     for (const auto& [job, sample] : impl_->latest) out.push_back(FromWire(sample.second.info()));
     std::sort(out.begin(), out.end(), [](const JobStatus& a, const JobStatus& b) {

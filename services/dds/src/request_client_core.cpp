@@ -113,6 +113,19 @@ bool RequestClientCore::WaitForReplicas(std::size_t n, std::chrono::milliseconds
   return ready_cv_.wait_for(lock, timeout, [&] { return ReadyCountLocked() >= n; });
 }
 
+std::string RequestClientCore::ReadinessReport() const {
+  std::lock_guard lock(mutex_);
+  std::string ready, waiting;
+  for (const auto& [id, r] : replicas_state_) {
+    std::string& list = r.ready ? ready : waiting;
+    list += (list.empty() ? "" : ", ") + id;
+  }
+  return std::to_string(replicas_state_.size()) + " replica(s) in the node-status set (ready: " +
+         (ready.empty() ? "none" : ready) + "; pinged, no answer: " + (waiting.empty() ? "none" : waiting) + "), " +
+         std::to_string(counters_.pings) + " ping(s) sent, " + std::to_string(counters_.write_failures) +
+         " write failure(s)";
+}
+
 std::size_t RequestClientCore::LiveReplicaCount() const {
   std::lock_guard lock(mutex_);
   return replicas_state_.size();

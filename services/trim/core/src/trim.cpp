@@ -238,6 +238,17 @@ Evaluation EvaluateImpl(const AircraftModel& ac, const FlightCondition& fc, cons
 
 constexpr double kColumnInnerTolerance = 1e-9;
 
+/// The inner (flap + inflow) tolerance of a trial step taken from an iterate whose residual is
+/// `rn`: an inexact Newton iteration (Dembo, Eisenstat & Steihaug 1982). A step from far away
+/// needs the residual it lands on only to a small fraction of the residual it left (1e-4: the
+/// sufficient-decrease test and Broyden's differences see an error four orders below the
+/// change), so its inner iteration stops earlier (at most 1e-7). An iterate that converges on an
+/// inner solve looser than 1 % of the trim tolerance is evaluated again at kInnerTolerance
+/// before it is accepted.
+double StepInnerTolerance(double rn) {
+  return std::clamp(1e-4 * rn, detail::kInnerTolerance, 1e-7);
+}
+
 /// Forward-difference Jacobian at `x` whose residual `r0` and inner rotor state `base` are known:
 /// each column's rotor iteration starts from `base` (6 evaluations instead of 7, and few inner
 /// passes each).
@@ -389,6 +400,15 @@ TrimResult Trim(const AircraftModel& ac, const FlightCondition& fc, const Option
   bool broyden_jacobian = false;
   Eigen::Matrix<double, 6, 1> last_dx, last_dr;
   for (;; ++it) {
+    if (rn < opt.tolerance && inner.tolerance > 1e-2 * opt.tolerance) {
+      // Converged on an inner solve looser than 1 % of the trim tolerance (StepInnerTolerance):
+      // the iterate's loads again at the full inner tolerance (a pass or two from its own
+      // state), and the test again on them.
+      inner.tolerance = detail::kInnerTolerance;
+      inner.has_output = false;
+      ev = EvaluateImpl(ac, fc, Controls::FromArray(x), opt.rotor, &inner);
+      rn = norm(ev.residual);
+    }
     if (!std::isfinite(rn)) {
       status = Summary::Status::kFailure;
       message = "residual not finite";
@@ -450,6 +470,7 @@ TrimResult Trim(const AircraftModel& ac, const FlightCondition& fc, const Option
     for (int k = 0; k < 8; ++k) {
       for (int i = 0; i < 6; ++i) xn[i] = std::clamp(x[i] + step * dx(i), lo[i], hi[i]);
       trial = inner;
+      trial.tolerance = StepInnerTolerance(rn);
       en = EvaluateImpl(ac, fc, Controls::FromArray(xn), opt.rotor, &trial);
       rnn = norm(en.residual);
       if (std::isfinite(rnn) && rnn < (1.0 - 1e-4 * step) * rn) {

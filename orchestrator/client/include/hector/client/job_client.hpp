@@ -92,6 +92,10 @@ class JobClient {
   /// others takes time), at most `settle` more.
   std::vector<std::string> Orchestrators(std::chrono::milliseconds wait,
                                          std::chrono::milliseconds settle = std::chrono::milliseconds(0));
+  /// Orchestrators() with the options' orchestrator wait (it returns at the first answer, so a
+  /// loaded or secure bus, whose handshakes take seconds, gets the same wait as a submit); throws
+  /// JobError kUnavailable naming the namespace and the wait when none answered.
+  std::vector<std::string> RequireOrchestrators();
 
   /// Submits a serialized hector.doc.MissionBundle with a fresh submission id (or the given one):
   /// to each ready orchestrator in turn, `prefer` first when given and ready, until one accepts (a

@@ -75,6 +75,12 @@ class RequestClient {
   bool WaitForReplicas(std::size_t n, std::chrono::milliseconds timeout) {
     return core_.WaitForReplicas(n, timeout);
   }
+  /// Why no replica may be ready yet, for an error message: the live set and its readiness, the
+  /// pings sent, and how many request readers and reply writers the channel has matched.
+  std::string ReadinessReport() const {
+    return core_.ReadinessReport() + "; request writer matched " + std::to_string(channel_.MatchedServers()) +
+           " reader(s), reply reader matched " + std::to_string(channel_.MatchedReplyWriters()) + " writer(s)";
+  }
   /// Replicas in the live set (ready or still being pinged).
   std::size_t LiveReplicaCount() const { return core_.LiveReplicaCount(); }
   std::vector<std::string> ReadyReplicas() const { return core_.ReadyReplicas(); }

@@ -103,6 +103,8 @@ class RequestClientCore {
   void OnReply(const ReplyHeader& header, const Status& status, void* reply);
 
   bool WaitForReplicas(std::size_t n, std::chrono::milliseconds timeout);
+  /// "K replica(s) in the node-status set (A ready, B pinged), P ping(s) sent, W write failure(s)".
+  std::string ReadinessReport() const;
   std::size_t LiveReplicaCount() const;
   std::vector<std::string> ReadyReplicas() const;
   ClientCounters counters() const;

@@ -64,6 +64,11 @@ class RpcChannel {
     writer_->get_publication_matched_status(s);
     return s.current_count;
   }
+  int MatchedReplyWriters() const {
+    eprosima::fastdds::dds::SubscriptionMatchedStatus s;
+    reader_->get_subscription_matched_status(s);
+    return s.current_count;
+  }
 
  private:
   class Listener final : public eprosima::fastdds::dds::DataReaderListener {
