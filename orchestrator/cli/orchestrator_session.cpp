@@ -87,10 +87,14 @@ ServiceSession OpenServices(const std::string& mode, int replicas, const dds::Co
   if (mode != "private") {
     make_participant();
     // DDS Security: every peer is authenticated (a PKI-DH handshake) before it appears — peers
-    // one by one up to ~1.7 s apart for four services on two cores (docs/security.md).
+    // one by one up to ~1.7 s apart for four services on two quiet cores, several seconds more
+    // on a loaded machine (docs/security.md). The wait ends as soon as every role is ready;
+    // `existing` (the user says they run) waits longer for the last than `auto`, which would
+    // rather start its own.
     const bool secure = !s.use.identity.empty();
+    const bool existing = mode == "existing";
     auto ready = ReadyRoles(*s.participant, std::chrono::milliseconds(secure ? 8000 : 2000), roles,
-                            std::chrono::milliseconds(secure ? 10000 : 6000));
+                            std::chrono::milliseconds(existing ? (secure ? 30000 : 10000) : (secure ? 10000 : 6000)));
     std::string missing;
     for (const auto& r : roles) {
       if (ready.count(r) == 0) missing += " hector-" + r;

@@ -266,7 +266,8 @@ TEST(Rpc, ABusyReplicaWithNoOtherIsTriedAgainUntilItServes) {
 
 // Issue 17: replica choice weighted by the load the replicas publish. Both answer a sequential
 // stream at first (no cost known: round-robin); once their NodeStatus carries a per-point cost
-// (echo-slow 40 ms, echo-fast ~0), a sequential stream goes to echo-fast only.
+// (echo-slow 40 ms, echo-fast ~0), a sequential stream goes to echo-fast, but for the probes that
+// keep echo-slow's cost measured (one first attempt after 16 choices without it: 1 or 2 of 30).
 TEST(Rpc, ReplicaChoiceFollowsThePublishedPerPointCost) {
   Bus bus;
   bus.Start("echo-slow", {"--test-delay-ms", "40"});
@@ -281,8 +282,10 @@ TEST(Rpc, ReplicaChoiceFollowsThePublishedPerPointCost) {
   std::this_thread::sleep_for(2500ms);  // two NodeStatus periods: both publish their cost
   for (std::size_t k = 10; k < 40; ++k) ExpectEcho(MakeRequest(k, 1), client.Submit(MakeRequest(k, 1)).get());
   auto after = client.counters();
-  EXPECT_EQ(after.answered_per_replica["echo-slow"], before.answered_per_replica["echo-slow"]);
-  EXPECT_EQ(after.answered_per_replica["echo-fast"] - before.answered_per_replica["echo-fast"], 30u);
+  const auto slow = after.answered_per_replica["echo-slow"] - before.answered_per_replica["echo-slow"];
+  EXPECT_GE(slow, 1u);
+  EXPECT_LE(slow, 2u);
+  EXPECT_EQ(after.answered_per_replica["echo-fast"] - before.answered_per_replica["echo-fast"], 30u - slow);
   std::printf("[ measured ] after the costs were published: echo-fast %llu of 30, echo-slow %llu\n",
               static_cast<unsigned long long>(after.answered_per_replica["echo-fast"] -
                                               before.answered_per_replica["echo-fast"]),

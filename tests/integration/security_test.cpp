@@ -150,9 +150,12 @@ struct SecureBus {
     if (!role.empty()) v.insert(v.end(), {"--profile", Profile("secure-localhost.xml"), "--identity", sec + "/" + role});
     return RunCommand(v, limit);
   }
+  /// A few listings of up to 5 s each (a listing ends as soon as its picture settles): every fresh
+  /// secure participant authenticates with each service, so many short listings would load the
+  /// services with handshakes (and a loaded machine needs more than 1 s for the four).
   bool AllReady() const {
-    for (int attempt = 0; attempt < 30; ++attempt) {
-      auto j = json::parse(As("operator", {"node", "list", "--json", "--timeout", "1"}, 20s).out, nullptr, false);
+    for (int attempt = 0; attempt < 12; ++attempt) {
+      auto j = json::parse(As("operator", {"node", "list", "--json", "--timeout", "5"}, 30s).out, nullptr, false);
       std::set<std::string> ready;
       if (!j.is_discarded() && j.contains("nodes")) {
         for (const auto& n : j["nodes"]) {

@@ -254,7 +254,14 @@ TEST(MissionRunner, ParallelHasRequestsInFlightDiffersFromSequentialAndAgrees) {
   ASSERT_EQ(seq.status, MissionStatus::kConverged) << seq.message;
   ASSERT_EQ(par.status, MissionStatus::kConverged) << par.message;
   EXPECT_EQ(seq_fakes.trim.counters().max_in_flight, 1u);
-  EXPECT_EQ(seq_fakes.engine.counters().max_in_flight, 1u);
+  // Sequential: one flight engine point at a time, beside the run's idle batches (submitted
+  // together before the first trim: IdleEnginePointsAreRequestedOncePerRun).
+  std::size_t idle = 0;
+  for (const auto& s : profile.segments) idle += s.kind == SegmentKind::kGroundIdle ? 1 : 0;
+  const std::size_t idle_batches = (idle + static_cast<std::size_t>(BaseOptions().batch_points) - 1) /
+                                   static_cast<std::size_t>(BaseOptions().batch_points);
+  ASSERT_GT(idle, 0u);
+  EXPECT_LE(seq_fakes.engine.counters().max_in_flight, 1u + idle_batches);
   EXPECT_GT(par_fakes.trim.counters().max_in_flight, 1u);
   EXPECT_GT(par_fakes.engine.counters().max_in_flight, 1u);
   EXPECT_GT(par_fakes.emissions.counters().max_in_flight, 1u);
@@ -529,6 +536,34 @@ class ThrowingEnginePort : public EnginePort {
  private:
   std::uint64_t requests_ = 0;
 };
+
+TEST(MissionRunner, IdleEnginePointsAreRequestedOncePerRun) {
+  // An idle segment's engine point depends on neither the mass nor the other segments: one
+  // request per run, read by every iteration; flight points are requested every iteration.
+  const auto profile = StandardProfile();
+  std::uint64_t idle = 0, flight = 0;
+  for (const auto& s : profile.segments) (s.kind == SegmentKind::kGroundIdle ? idle : flight) += 1;
+  ASSERT_GT(idle, 0u);
+  for (auto schedule : {Schedule::kSequential, Schedule::kParallel}) {
+    SCOPED_TRACE(ScheduleName(schedule));
+    FakePorts fakes;
+    auto opt = BaseOptions();
+    opt.schedule = schedule;
+    const auto r = RunMission("standard", profile, fakes.ports(), opt);
+    ASSERT_EQ(r.status, MissionStatus::kConverged) << r.message;
+    ASSERT_GE(r.history.size(), 2u);
+    const auto iterations = static_cast<std::uint64_t>(r.history.size());
+    EXPECT_EQ(fakes.engine.counters().points, idle + iterations * flight + 1);  // + the P_mean point
+    EXPECT_EQ(r.history[0].engine_points, static_cast<int>(idle + flight));
+    EXPECT_EQ(r.history[1].engine_points, static_cast<int>(flight));
+    // Every iteration's idle segments carry the one answer.
+    for (const auto& seg : r.segments) {
+      if (seg.idle) {
+        EXPECT_GT(seg.fuel_flow_kg_per_s, 0.0) << seg.index;
+      }
+    }
+  }
+}
 
 TEST(MissionRunner, PortFailureIsAResultNamingTheSegment) {
   const auto profile = StandardProfile();

@@ -83,9 +83,12 @@ TEST(RunService, KilledReplicasMidMissionChangeNothing) {
                                        role + "-" + std::to_string(i) + "-" + ns};
       if (i == 0) {
         // Crash after a few points: sequential trim/engine requests carry one point each, the
-        // emissions batch 16: the victim serves >= 1 and dies mid-mission.
+        // emissions batch 16: the victim serves >= 1 and dies mid-mission. Two, not more: a
+        // sequential client sends every request to the cheaper replica once their published
+        // per-point costs differ by 25 % (RequestClientCore::Choose), so on a loaded machine a
+        // victim may get only the first few requests of the mission.
         argv.push_back("--test-crash-after");
-        argv.push_back(role == "emissions" ? "16" : "8");
+        argv.push_back(role == "emissions" ? "16" : "2");
         victims.push_back(role + "-0-" + ns);
       }
       children.push_back(ChildProcess::Spawn(argv, so));
@@ -112,7 +115,8 @@ TEST(RunService, KilledReplicasMidMissionChangeNothing) {
   for (std::size_t i = 0; i < children.size(); ++i) {
     if (i % 2 == 0 && i < 6) {
       auto code = children[i].WaitFor(1s);
-      ASSERT_TRUE(code.has_value()) << "victim " << i << " still running";
+      ASSERT_TRUE(code.has_value()) << "victim " << i << " still running; requests per replica: "
+                                    << svc["provenance"]["services"].dump();
       EXPECT_EQ(*code, 128 + SIGKILL);
       continue;
     }

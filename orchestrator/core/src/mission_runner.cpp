@@ -389,6 +389,65 @@ class Runner {
     return opt_.aircraft.operating_mass_kg + segs_[k].payload_kg + takeoff_fuel_kg - burnt_kg;
   }
 
+  // ---------------------------------------------------------------- idle engine points
+  /// An idle segment's engine point (idle power at its altitude and Mach, the run's ISA
+  /// deviation) depends on neither the all-up mass nor any other segment: it is requested once
+  /// per run, in batches submitted before iteration 1's first trim (they compute while the
+  /// schedule waits on its trims), and every iteration reads the same answer. Engine points of
+  /// idle segments are therefore counted in iteration 1 only.
+  bool SubmitIdle(int iteration) {
+    if (idle_submitted_) return true;
+    idle_submitted_ = true;
+    std::vector<size_t> idle;
+    for (size_t k = 0; k < n_; ++k) {
+      if (IsIdle(segs_[k])) idle.push_back(k);
+    }
+    const size_t batch = static_cast<size_t>(opt_.batch_points);
+    for (size_t i = 0; i < idle.size(); i += batch) {
+      IdleBatch b;
+      std::vector<EngineQuery> q;
+      for (size_t j = i; j < std::min(idle.size(), i + batch); ++j) {
+        const size_t k = idle[j];
+        q.push_back(MakeEngineQuery(segs_[k], IdlePowerPerEngine(segs_[k]), opt_.isa_deviation_K, {}));
+        b.seg.push_back(k);
+      }
+      engine_points_ += static_cast<int>(q.size());
+      try {
+        b.fut = ports_.engine->Submit(std::move(q));
+      } catch (const std::exception& e) {
+        PortFailure(static_cast<int>(b.seg.front()), iteration, "engine", e.what());
+        return false;
+      }
+      idle_pending_.push_back(std::move(b));
+    }
+    return true;
+  }
+
+  /// The engine answer of idle segment `k` (waiting for its batch); nullptr after a port failure
+  /// (reported).
+  const EngineAnswer* IdleAnswer(size_t k, int iteration) {
+    if (auto it = idle_answers_.find(k); it != idle_answers_.end()) return &it->second;
+    while (!idle_pending_.empty()) {
+      IdleBatch b = std::move(idle_pending_.front());
+      idle_pending_.erase(idle_pending_.begin());
+      std::vector<EngineAnswer> a;
+      try {
+        a = b.fut.get();
+      } catch (const std::exception& e) {
+        PortFailure(static_cast<int>(b.seg.front()), iteration, "engine", e.what());
+        return nullptr;
+      }
+      if (a.size() != b.seg.size()) {
+        PortFailure(static_cast<int>(b.seg.front()), iteration, "engine", "answer count");
+        return nullptr;
+      }
+      for (size_t j = 0; j < a.size(); ++j) idle_answers_[b.seg[j]] = std::move(a[j]);
+      if (auto it = idle_answers_.find(k); it != idle_answers_.end()) return &it->second;
+    }
+    PortFailure(static_cast<int>(k), iteration, "engine", "no idle engine request for the segment");
+    return nullptr;
+  }
+
   // ---------------------------------------------------------------- schedules
   /// Sequential (Gauss–Seidel in time). Returns false if the run stopped.
   bool IterateSequential(int iteration, double takeoff_fuel_kg, std::vector<SegState>& st) {
@@ -396,6 +455,7 @@ class Runner {
     std::vector<double> trim_ws;
     std::vector<double> engine_ws;
     double cum_prev = 0.0;
+    if (!SubmitIdle(iteration)) return false;
     for (size_t k = 0; k < n_; ++k) {
       if (Cancelled()) return Cancel(k);
       auto& s = st[k];
@@ -422,25 +482,31 @@ class Runner {
       if (!CheckTrim(k, s, iteration)) return Stop(k);
       if (!IsIdle(segs_[k])) trim_ws = s.trim.warm_start;
       if (Cancelled()) return Cancel(k);
-      std::vector<EngineAnswer> e;
-      try {
-        e = ports_.engine
-                ->Submit({MakeEngineQuery(segs_[k], s.per_engine_power_W, opt_.isa_deviation_K,
-                                          engine_ws)})
-                .get();
-      } catch (const std::exception& ex) {
-        PortFailure(static_cast<int>(k), iteration, "engine", ex.what());
-        return false;
+      if (IsIdle(segs_[k])) {
+        const EngineAnswer* idle = IdleAnswer(k, iteration);
+        if (idle == nullptr) return false;
+        s.engine = *idle;
+      } else {
+        std::vector<EngineAnswer> e;
+        try {
+          e = ports_.engine
+                  ->Submit({MakeEngineQuery(segs_[k], s.per_engine_power_W, opt_.isa_deviation_K,
+                                            engine_ws)})
+                  .get();
+        } catch (const std::exception& ex) {
+          PortFailure(static_cast<int>(k), iteration, "engine", ex.what());
+          return false;
+        }
+        if (e.size() != 1) {
+          PortFailure(static_cast<int>(k), iteration, "engine", "expected 1 answer");
+          return false;
+        }
+        s.engine = std::move(e[0]);
+        ++engine_points_;
       }
-      if (e.size() != 1) {
-        PortFailure(static_cast<int>(k), iteration, "engine", "expected 1 answer");
-        return false;
-      }
-      s.engine = std::move(e[0]);
-      ++engine_points_;
       s.evaluated = true;
       if (!CheckEngine(k, s, iteration)) return Stop(k);
-      engine_ws = s.engine.warm_start;
+      if (!IsIdle(segs_[k])) engine_ws = s.engine.warm_start;
       s.fuel_rate_kg_per_s = engines_ * s.engine.fuel_flow_kg_per_s;
       r[k] = s.fuel_rate_kg_per_s;
       cum_prev = CumulativeAtMid(segs_, r, k, cum_prev);
@@ -520,16 +586,8 @@ class Runner {
       }
       tb.push_back(std::move(b));
     }
-    // Idle engine points need no trim: submit them at once.
-    for (size_t i = 0; i < idle.size() && ok; i += batch) {
-      if (Cancelled()) break;
-      std::vector<size_t> ks;
-      for (size_t j = i; j < std::min(idle.size(), i + batch); ++j) {
-        ApplyTrim(idle[j], st[idle[j]]);
-        ks.push_back(idle[j]);
-      }
-      ok = submit_engine(std::move(ks));
-    }
+    // Idle engine points need no trim: submitted once per run, before the first trims wait.
+    if (ok) ok = SubmitIdle(iteration);
     // Trim replies in submission order; each completed batch releases its engine batch.
     size_t done = 0;
     for (auto& b : tb) {
@@ -554,6 +612,19 @@ class Runner {
         if (st[k].trim.ok && st[k].trim.converged) release.push_back(k);
       }
       if (ok && !release.empty() && !Cancelled()) ok = submit_engine(std::move(release));
+    }
+    // The idle answers first (submitted first; a port failure names the earliest segment).
+    for (size_t k : idle) {
+      if (!ok) break;
+      ApplyTrim(k, st[k]);
+      const EngineAnswer* a = IdleAnswer(k, iteration);
+      if (a == nullptr) {
+        ok = false;
+        break;
+      }
+      st[k].engine = *a;
+      st[k].evaluated = true;
+      ++done;
     }
     for (auto& b : eb) {
       std::vector<EngineAnswer> a;
@@ -1083,6 +1154,13 @@ class Runner {
   double foca_max_hp_ = 0.0;
   int trim_points_ = 0;
   int engine_points_ = 0;
+  struct IdleBatch {
+    std::vector<size_t> seg;
+    std::future<std::vector<EngineAnswer>> fut;
+  };
+  bool idle_submitted_ = false;
+  std::vector<IdleBatch> idle_pending_;
+  std::map<size_t, EngineAnswer> idle_answers_;  // idle segment -> its engine answer (SubmitIdle)
   int stopped_at_ = -1;
   bool cancelled_ = false;
   bool port_failure_ = false;

@@ -34,6 +34,10 @@ namespace {
 /// A replica this much slower per point than the fastest candidate (by its published cost) is
 /// weighted by the ratio; below it the costs count as equal (measurement noise, request mix).
 constexpr double kCostRatioThreshold = 1.25;
+/// A ready replica no choice picked in this many gets the next one (a probe): its published cost
+/// is measured on the requests it serves, so without probes a replica whose first requests were
+/// expensive (cold starts) would look slow, and get nothing, for the rest of the run.
+constexpr std::size_t kProbeAfterChoices = 16;
 }  // namespace
 
 RequestClientCore::RequestClientCore(Participant& participant, ClientOptions options)
@@ -368,7 +372,8 @@ RequestHeader RequestClientCore::MakeHeader(std::uint64_t id, std::uint32_t atte
 /// (backlog + 1) x cost: backlog = this client's requests in flight there plus the requests
 /// of others it published as queued, cost = its published per-point cost relative to the
 /// fastest candidate (ratios under kCostRatioThreshold count as 1). Ties go round-robin. When
-/// every candidate was tried: the one tried least by this request, not the last one tried.
+/// every candidate was tried: the one tried least by this request, not the last one tried. A
+/// first attempt goes to a replica no choice picked in kProbeAfterChoices (a probe).
 std::optional<std::string> RequestClientCore::Choose(const Pending& p, Clock::time_point now) {
   if (!p.pinned.empty()) {
     auto it = replicas_state_.find(p.pinned);
@@ -386,7 +391,8 @@ std::optional<std::string> RequestClientCore::Choose(const Pending& p, Clock::ti
     if (c > 0.0 && (min_cost == 0.0 || c < min_cost)) min_cost = c;
   }
   if (names.empty()) return std::nullopt;
-  std::rotate(names.begin(), names.begin() + static_cast<long>(rr_++ % names.size()), names.end());
+  const std::size_t choice = ++rr_;
+  std::rotate(names.begin(), names.begin() + static_cast<long>(choice % names.size()), names.end());
   auto untried = [&](const std::string& name) {
     return std::find(p.tried.begin(), p.tried.end(), name) == p.tried.end();
   };
@@ -419,6 +425,19 @@ std::optional<std::string> RequestClientCore::Choose(const Pending& p, Clock::ti
       best_key = key;
     }
   }
+  // A first attempt probes the replica left out longest once it has missed kProbeAfterChoices
+  // choices (a resend keeps the rules above: it must not go back to the replica that failed it).
+  if (p.tried.empty()) {
+    std::size_t longest = kProbeAfterChoices;
+    for (const auto& name : names) {
+      const std::size_t missed = choice - replicas_state_.at(name).last_chosen;
+      if (missed > longest) {
+        longest = missed;
+        best = name;
+      }
+    }
+  }
+  if (best) replicas_state_.at(*best).last_chosen = choice;
   return best;
 }
 

@@ -136,6 +136,7 @@ class RequestClientCore {
     std::size_t in_flight = 0;        // this client's requests on it
     Clock::time_point busy_until{};   // answered kBusy: not chosen before (a reply clears it)
     ReplicaInfo published;            // its last NodeStatus load
+    std::size_t last_chosen = 0;      // the choice (rr_) that last picked it
   };
 
   /// A request or ping to write once the lock is released (DDS writes never hold mutex_: a
