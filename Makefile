@@ -4,7 +4,7 @@ PRESET ?= dev
 BUILD_DIR := build
 CTEST_ARGS ?=
 
-.PHONY: deps build test demo lint clean package fuzz soak sanitize bench
+.PHONY: deps build test demo lint clean package fuzz soak sanitize bench bench-hosts
 
 deps:
 	./deploy/install-deps.sh
@@ -68,6 +68,11 @@ BENCH_REPEATS ?= 20
 BENCH_MISSION_RUNS ?= 3
 bench:
 	BENCH_REPEATS=$(BENCH_REPEATS) BENCH_MISSION_RUNS=$(BENCH_MISSION_RUNS) ./tests/bench/run_bench.sh
+
+# The 200-mission PATM sweep with 1 and 2 replicas of each service on network-namespace hosts
+# (tests/bench/hosts_sweep.sh; needs root). Builds the default tree first. Not part of make test.
+bench-hosts: build
+	./tests/bench/hosts_sweep.sh $(BUILD_DIR)/bin
 
 clean:
 	rm -rf $(BUILD_DIR) build-asan build-tsan build-release build-fuzz build-bench

@@ -7,7 +7,8 @@
 #   - hosts 2 and 3: one replica each of trim, engine and emissions, --threads 1, host 2 pinned
 #     to CPU 0 and host 3 to CPU 1 (taskset): two one-core hosts on this two-core machine.
 # Run "1 replica": host 2 only. Run "2 replicas": hosts 2 and 3 (the orchestrator expects 2 of
-# each). Each run twice; prints the sweep's provenance.wall_time_s and the speed-up of the medians.
+# each). Each run twice; prints the sweep's provenance.wall_time_s, each process's CPU seconds and
+# the speed-up of the medians.
 #
 #   tests/bench/hosts_sweep.sh [BIN_DIR]      (default build/bin; BENCH_DOMAIN default 25,
 #                                              HOSTS_SWEEP_RUNS default 2)
@@ -22,11 +23,21 @@ work=$(mktemp -d /tmp/hector-hosts-sweep-XXXXXX)
 # shellcheck source=../support/netns.sh
 source "$root/tests/support/netns.sh"
 pids=()
-stop_all() {
-  local p
+labels=()
+cpu_report=""
+stop_all() {  # records each process's CPU seconds (utime + stime) before it stops
+  local p i tck
+  tck=$(getconf CLK_TCK)
+  cpu_report=""
+  for i in "${!pids[@]}"; do
+    p=${pids[$i]}
+    [[ -r /proc/$p/stat ]] || continue
+    cpu_report+=" ${labels[$i]} $(awk -v t="$tck" '{printf "%.1f", ($14 + $15) / t}' "/proc/$p/stat") s,"
+  done
   for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null; done
   for p in "${pids[@]}"; do wait "$p" 2>/dev/null; done
   pids=()
+  labels=()
 }
 cleanup() { set +e; stop_all; netns_down; rm -rf "$work"; }
 trap cleanup EXIT
@@ -54,6 +65,7 @@ start() {  # host cpu ns role args…
   nsenter --target "${NETNS_HOLDER[$h]}" --mount --uts --net -- "${pin[@]}" "$bin/hector-$role" \
     $(bus "$ns") "$@" 2>"$work/$ns-$role-h$h.log" &
   pids+=($!)
+  labels+=("$role@host$h")
 }
 wall() { python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["provenance"]["wall_time_s"])' "$1"; }
 median() { sort -g | awk '{v[NR]=$1} END {if (NR) print v[int((NR+1)/2)]}'; }
@@ -76,6 +88,7 @@ for replicas in 1 2; do
       echo "$replicas replica(s), run $run: the sweep failed: $(tail -3 "$work/$ns.out")" >&2
     fi
     stop_all
+    echo "  CPU:${cpu_report%,}"
   done
   med[$replicas]=$(printf '%s\n' "${times[@]}" | median)
 done

@@ -126,6 +126,21 @@ struct Bus {
 
 std::string ShortMission() { return SourcePath("tests/run/data/short.textproto"); }
 
+/// A sweep that keeps one orchestrator busy for tens of seconds (63 PATM missions; the 12 of
+/// patm-sweep.textproto take ~6 s through one replica, too short to still run when a test's later
+/// steps count on it): written to `dir`, its path.
+std::string LongSweep(const std::string& dir) {
+  const std::string path = dir + "/long-sweep.textproto";
+  std::ofstream(path) << "# proto-message: hector.doc.SweepStudy\n"
+                         "header { kind: \"sweep-study\" name: \"long-sweep\" version: 1 "
+                         "provenance { source: \"assumed\" notes: \"job_service_test\" } }\n"
+                         "mission: \"" << SourcePath("data/missions/patm.textproto") << "\"\n"
+                         "axes { name: \"payload_kg\" grid { min: 0 step: 10 max: 80 } }\n"
+                         "axes { name: \"isa_dev_K\" grid { min: -10 step: 5 max: 20 } }\n"
+                         "concurrency: 8\n";
+  return path;
+}
+
 /// The mission totals `hector run` and `hector results` write, compared bit for bit.
 void ExpectSameTotals(const json& a, const json& b, const std::string& what) {
   for (const char* key : {"fuel_burn_kg", "co2_kg", "h2o_kg", "takeoff_fuel_kg", "p_mean_hp",
@@ -195,7 +210,7 @@ TEST(JobService, AFullQueueAnswersBusyAndSubmitFallsOverToTheOtherOrchestrator) 
   Bus bus(1);
   bus.StartOrchestrator("orch-a", {"--max-queued", "1"});
   ASSERT_TRUE(bus.OrchestratorsReady({"orch-a"}));
-  const std::string sweep = bus.Submit(SourcePath("data/studies/patm-sweep.textproto"));  // runs a while
+  const std::string sweep = bus.Submit(LongSweep(bus.dir));  // runs a while
   ASSERT_TRUE(bus.WaitRunning(sweep, 0));
   const std::string queued = bus.Submit(ShortMission());  // orch-a's queue is now full
   ASSERT_EQ(queued.rfind("orch-a/", 0), 0u) << queued;

@@ -80,6 +80,7 @@ void RequestClientCore::Stop() {
 std::uint64_t RequestClientCore::Submit(std::shared_ptr<RequestSlot> slot, std::string target) {
   std::vector<Outgoing> out;
   std::uint64_t id = 0;
+  bool notify = true;
   {
     std::lock_guard lock(mutex_);
     id = ++next_id_;
@@ -100,14 +101,16 @@ std::uint64_t RequestClientCore::Submit(std::shared_ptr<RequestSlot> slot, std::
     p.not_before = p.submitted;
     if (queue_.empty() && in_flight_ < options_.window) {
       // Window open and nobody waiting ahead: send from the caller's thread (one thread
-      // wake-up less per request than going through the dispatcher).
+      // wake-up less per request than going through the dispatcher), and wake the dispatcher
+      // only if this attempt ends before it would wake anyway.
       SendLocked(id, p.submitted, &out);
+      notify = !p.in_flight || WakesDispatcherLocked(p.attempt_deadline);
     } else {
       queue_.push_back(id);
     }
-    wake_ = true;  // the dispatcher re-plans: a queued request, or a new attempt deadline
+    if (notify) wake_ = true;  // the dispatcher re-plans: a queued request, or an earlier deadline
   }
-  cv_.notify_all();
+  if (notify) cv_.notify_all();
   WriteAll(out);
   return id;
 }
@@ -295,8 +298,10 @@ void RequestClientCore::OnReply(const ReplyHeader& h, const Status& status, void
         r.ready = true;
         ready_cv_.notify_all();
       }
-      wake_ = true;
-      cv_.notify_all();
+      if (!queue_.empty()) {  // requests waiting for a ready replica
+        wake_ = true;
+        cv_.notify_all();
+      }
       return;
     }
   }
@@ -337,8 +342,14 @@ void RequestClientCore::OnReply(const ReplyHeader& h, const Status& status, void
     SampleRoundTripLocked(now - p.attempt_sent);  // never a resent one (Karn)
   }
   CompleteAnsweredLocked(it, status, reply, h.server_instance);
-  wake_ = true;  // the window has room again
-  cv_.notify_all();
+  if (!queue_.empty()) {  // the window has room again for a queued request
+    wake_ = true;
+    cv_.notify_all();
+  }
+}
+
+bool RequestClientCore::WakesDispatcherLocked(Clock::time_point when) const {
+  return !dispatcher_waiting_ || when < planned_wake_;
 }
 
 void RequestClientCore::CompleteAnsweredLocked(std::map<std::uint64_t, Pending>::iterator it,
@@ -588,15 +599,21 @@ void RequestClientCore::Run() {
       if (wake_) continue;  // a failed write requeued a request, or a reply came meanwhile
     }
     const auto next = NextWakeLocked(last_refresh, now);
+    planned_wake_ = next;
+    dispatcher_waiting_ = true;
     cv_.wait_until(lock, next, [this] { return stop_ || wake_; });
+    dispatcher_waiting_ = false;
   }
 }
 
 std::chrono::milliseconds RequestClientCore::RefreshPeriodLocked() const {
   bool unready = false;
   for (const auto& [name, r] : replicas_state_) unready |= !r.ready;
-  return pending_.empty() && !unready ? std::chrono::milliseconds(100)
-                                      : std::chrono::milliseconds(10);
+  // 10 ms while a replica must answer its ping or a request waits in the queue (for a replica or
+  // room in the window); else 100 ms, also with requests in flight: a departed replica's requests
+  // are resent at its next refresh, and a reply, a new request or an attempt deadline wakes the
+  // dispatcher sooner.
+  return queue_.empty() && !unready ? std::chrono::milliseconds(100) : std::chrono::milliseconds(10);
 }
 
 /// The earliest of: the next replica refresh, every request deadline, every in-flight attempt's

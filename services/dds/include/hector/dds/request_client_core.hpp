@@ -190,6 +190,11 @@ class RequestClientCore {
   ClientCounters counters_;
   bool stop_ = false;  // Stop() was called: no dispatcher, no new request
   bool wake_ = false;  // set (under mutex_) by anything that gives the dispatcher work
+  // The dispatcher's wait: a change that only adds a deadline notifies it when that deadline
+  // comes before the one it sleeps until (while it runs it re-plans anyway).
+  bool dispatcher_waiting_ = false;
+  Clock::time_point planned_wake_{};
+  bool WakesDispatcherLocked(Clock::time_point when) const;
   bool adaptive_ = true;
   std::chrono::milliseconds max_attempt_timeout_{0};
   double srtt_ms_ = 0.0, rttvar_ms_ = 0.0;
