@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <atomic>
 #include <cmath>
 #include <map>
@@ -539,11 +541,21 @@ class ThrowingEnginePort : public EnginePort {
 
 TEST(MissionRunner, IdleEnginePointsAreRequestedOncePerRun) {
   // An idle segment's engine point depends on neither the mass nor the other segments: one
-  // request per run, read by every iteration; flight points are requested every iteration.
+  // request per distinct idle point per run, read by every iteration; flight points are
+  // requested every iteration.
   const auto profile = StandardProfile();
   std::uint64_t idle = 0, flight = 0;
-  for (const auto& s : profile.segments) (s.kind == SegmentKind::kGroundIdle ? idle : flight) += 1;
-  ASSERT_GT(idle, 0u);
+  std::set<std::pair<double, double>> idle_points;  // (altitude, Mach): equal queries share one request
+  for (const auto& s : profile.segments) {
+    if (s.kind == SegmentKind::kGroundIdle) {
+      ++idle;
+      idle_points.insert({s.altitude_msl_m, s.intake_mach});
+    } else {
+      ++flight;
+    }
+  }
+  ASSERT_GT(idle, idle_points.size()) << "the profile repeats an idle point";
+  const auto distinct = static_cast<std::uint64_t>(idle_points.size());
   for (auto schedule : {Schedule::kSequential, Schedule::kParallel}) {
     SCOPED_TRACE(ScheduleName(schedule));
     FakePorts fakes;
@@ -553,8 +565,8 @@ TEST(MissionRunner, IdleEnginePointsAreRequestedOncePerRun) {
     ASSERT_EQ(r.status, MissionStatus::kConverged) << r.message;
     ASSERT_GE(r.history.size(), 2u);
     const auto iterations = static_cast<std::uint64_t>(r.history.size());
-    EXPECT_EQ(fakes.engine.counters().points, idle + iterations * flight + 1);  // + the P_mean point
-    EXPECT_EQ(r.history[0].engine_points, static_cast<int>(idle + flight));
+    EXPECT_EQ(fakes.engine.counters().points, distinct + iterations * flight + 1);  // + the P_mean point
+    EXPECT_EQ(r.history[0].engine_points, static_cast<int>(distinct + flight));
     EXPECT_EQ(r.history[1].engine_points, static_cast<int>(flight));
     // Every iteration's idle segments carry the one answer.
     for (const auto& seg : r.segments) {

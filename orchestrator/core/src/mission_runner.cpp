@@ -393,29 +393,38 @@ class Runner {
   /// An idle segment's engine point (idle power at its altitude and Mach, the run's ISA
   /// deviation) depends on neither the all-up mass nor any other segment: it is requested once
   /// per run, in batches submitted before iteration 1's first trim (they compute while the
-  /// schedule waits on its trims), and every iteration reads the same answer. Engine points of
-  /// idle segments are therefore counted in iteration 1 only.
+  /// schedule waits on its trims), and every iteration reads the same answer. Segments whose
+  /// queries are equal (the same airfield) share one request: a request determines its answer,
+  /// and a cold idle point costs ~20 engine iterations (PATM: 143 idle segments, a few distinct
+  /// points). Engine points of idle segments are therefore counted in iteration 1 only.
   bool SubmitIdle(int iteration) {
     if (idle_submitted_) return true;
     idle_submitted_ = true;
-    std::vector<size_t> idle;
+    std::vector<EngineQuery> unique;
     for (size_t k = 0; k < n_; ++k) {
-      if (IsIdle(segs_[k])) idle.push_back(k);
+      if (!IsIdle(segs_[k])) continue;
+      EngineQuery q = MakeEngineQuery(segs_[k], IdlePowerPerEngine(segs_[k]), opt_.isa_deviation_K, {});
+      size_t u = 0;
+      while (u < unique.size() &&
+             !(unique[u].shaft_power_W == q.shaft_power_W && unique[u].altitude_m == q.altitude_m &&
+               unique[u].mach == q.mach && unique[u].isa_dev_K == q.isa_dev_K)) {
+        ++u;
+      }
+      if (u == unique.size()) unique.push_back(q);
+      idle_point_of_[k] = u;
     }
     const size_t batch = static_cast<size_t>(opt_.batch_points);
-    for (size_t i = 0; i < idle.size(); i += batch) {
+    for (size_t i = 0; i < unique.size(); i += batch) {
       IdleBatch b;
-      std::vector<EngineQuery> q;
-      for (size_t j = i; j < std::min(idle.size(), i + batch); ++j) {
-        const size_t k = idle[j];
-        q.push_back(MakeEngineQuery(segs_[k], IdlePowerPerEngine(segs_[k]), opt_.isa_deviation_K, {}));
-        b.seg.push_back(k);
-      }
+      std::vector<EngineQuery> q(unique.begin() + static_cast<std::ptrdiff_t>(i),
+                                 unique.begin() + static_cast<std::ptrdiff_t>(std::min(unique.size(), i + batch)));
+      b.first = i;
+      b.count = q.size();
       engine_points_ += static_cast<int>(q.size());
       try {
         b.fut = ports_.engine->Submit(std::move(q));
       } catch (const std::exception& e) {
-        PortFailure(static_cast<int>(b.seg.front()), iteration, "engine", e.what());
+        PortFailure(static_cast<int>(FirstIdleSegmentOf(i)), iteration, "engine", e.what());
         return false;
       }
       idle_pending_.push_back(std::move(b));
@@ -423,29 +432,43 @@ class Runner {
     return true;
   }
 
+  size_t FirstIdleSegmentOf(size_t point) const {
+    for (const auto& [k, u] : idle_point_of_) {
+      if (u == point) return k;
+    }
+    return 0;
+  }
+
   /// The engine answer of idle segment `k` (waiting for its batch); nullptr after a port failure
-  /// (reported).
+  /// (reported, naming the segment).
   const EngineAnswer* IdleAnswer(size_t k, int iteration) {
-    if (auto it = idle_answers_.find(k); it != idle_answers_.end()) return &it->second;
-    while (!idle_pending_.empty()) {
+    const auto pk = idle_point_of_.find(k);
+    if (pk == idle_point_of_.end()) {
+      PortFailure(static_cast<int>(k), iteration, "engine", "no idle engine request for the segment");
+      return nullptr;
+    }
+    const size_t u = pk->second;
+    while (u >= idle_answers_.size()) {
+      if (idle_pending_.empty()) {
+        PortFailure(static_cast<int>(k), iteration, "engine", "no idle engine request for the segment");
+        return nullptr;
+      }
       IdleBatch b = std::move(idle_pending_.front());
       idle_pending_.erase(idle_pending_.begin());
       std::vector<EngineAnswer> a;
       try {
         a = b.fut.get();
       } catch (const std::exception& e) {
-        PortFailure(static_cast<int>(b.seg.front()), iteration, "engine", e.what());
+        PortFailure(static_cast<int>(k), iteration, "engine", e.what());
         return nullptr;
       }
-      if (a.size() != b.seg.size()) {
-        PortFailure(static_cast<int>(b.seg.front()), iteration, "engine", "answer count");
+      if (a.size() != b.count) {
+        PortFailure(static_cast<int>(k), iteration, "engine", "answer count");
         return nullptr;
       }
-      for (size_t j = 0; j < a.size(); ++j) idle_answers_[b.seg[j]] = std::move(a[j]);
-      if (auto it = idle_answers_.find(k); it != idle_answers_.end()) return &it->second;
+      for (auto& x : a) idle_answers_.push_back(std::move(x));
     }
-    PortFailure(static_cast<int>(k), iteration, "engine", "no idle engine request for the segment");
-    return nullptr;
+    return &idle_answers_[u];
   }
 
   // ---------------------------------------------------------------- schedules
@@ -1155,12 +1178,13 @@ class Runner {
   int trim_points_ = 0;
   int engine_points_ = 0;
   struct IdleBatch {
-    std::vector<size_t> seg;
+    size_t first = 0, count = 0;  // distinct idle points [first, first + count)
     std::future<std::vector<EngineAnswer>> fut;
   };
   bool idle_submitted_ = false;
-  std::vector<IdleBatch> idle_pending_;
-  std::map<size_t, EngineAnswer> idle_answers_;  // idle segment -> its engine answer (SubmitIdle)
+  std::map<size_t, size_t> idle_point_of_;  // idle segment -> its distinct idle point (SubmitIdle)
+  std::vector<IdleBatch> idle_pending_;     // in order of their points
+  std::vector<EngineAnswer> idle_answers_;  // distinct idle point -> its answer, as they arrive
   int stopped_at_ = -1;
   bool cancelled_ = false;
   bool port_failure_ = false;
