@@ -102,7 +102,7 @@ struct PassResult {
 
 /// Per-azimuth quantities of a pass (workspace, sized to the azimuth grid).
 struct AzimuthRow {
-  double cp, sp, b, db, ddb, theta, ut0, ur, cb, sb, wx, up0, up1;
+  double cp, sp, b, db, ddb, theta, ut0, ur, cb, sb, wx, up0, up1, cp_ur, sp_ur;
   double flap_moment, dfm_dup, dfm_dup_r, f_up, f_back;  // sums over the elements
 };
 
@@ -163,8 +163,12 @@ inline double Atan(double x) {
 /// Compressibility drag rise (Lock's fourth-power law) above Mcr = Mdd - (0.1/80)^(1/3).
 double DragRise(const Context& c, double mach) {
   if (mach <= c.critical_mach) return 0.0;
-  return c.rotor->drag_rise_coefficient *
-         std::pow(mach - c.critical_mach, c.rotor->drag_rise_exponent);
+  const double d = mach - c.critical_mach;
+  if (c.rotor->drag_rise_exponent == 4.0) {  // Lock's law, the usual case: two products, not pow
+    const double d2 = d * d;
+    return c.rotor->drag_rise_coefficient * (d2 * d2);
+  }
+  return c.rotor->drag_rise_coefficient * std::pow(d, c.rotor->drag_rise_exponent);
 }
 
 void Pass(const Context& c, const std::array<double, 3>& beta, const std::vector<double>& lambda_i,
@@ -202,6 +206,8 @@ void Pass(const Context& c, const std::array<double, 3>& beta, const std::vector
     w.theta = c.in->theta0_rad + c.in->theta1s_rad * w.sp + c.in->theta1c_rad * w.cp;
     w.ut0 = c.mu_x * w.sp + c.mu_y * w.cp;
     w.ur = c.mu_x * w.cp - c.mu_y * w.sp;
+    w.cp_ur = w.cp * w.ur;
+    w.sp_ur = w.sp * w.ur;
     w.cb = std::cos(w.b);
     w.sb = std::sin(w.b);
     w.wx = kx * w.cp + ky * w.sp;  // skew gradient per unit r/R
@@ -224,6 +230,7 @@ void Pass(const Context& c, const std::array<double, 3>& beta, const std::vector
       const double u2 = ut * ut + up * up;
       if (u2 < 1e-24) continue;
       const double u = std::sqrt(u2);
+      const double inv_u = 1.0 / u;
       // Inflow angle atan(up/ut), taken modulo π below: the same angle of attack as
       // atan2(up, ut) (ut = 0 gives ±π/2; up = ut = 0 was skipped).
       double alpha = w.theta + e.twist - Atan(up / ut);
@@ -252,7 +259,7 @@ void Pass(const Context& c, const std::array<double, 3>& beta, const std::vector
       const double f_up = q * u * normal;
       const double f_back = q * u * (cl * up + cd * ut);
       // d f_up / d up (d alpha / d up = -ut / u²).
-      const double dfu = q * (up / u * normal + u * (-dcl * ut * ut / u2 - cd));
+      const double dfu = q * (up * inv_u * normal + u * (-dcl * ut * ut * (inv_u * inv_u) - cd));
       w.f_up += f_up;
       w.f_back += f_back;
       w.flap_moment += f_up * r_m;
@@ -266,8 +273,8 @@ void Pass(const Context& c, const std::array<double, 3>& beta, const std::vector
       const double fs = f_up * w.sb;
       // d up / d β = (ur, cp ur - r sp, sp ur + r cp)
       dab0 += dn * w.ur - fs;
-      dab1 += dn * (w.cp * w.ur - r * w.sp) - fs * w.cp;
-      dab2 += dn * (w.sp * w.ur + r * w.cp) - fs * w.sp;
+      dab1 += dn * (w.cp_ur - r * w.sp) - fs * w.cp;
+      dab2 += dn * (w.sp_ur + r * w.cp) - fs * w.sp;
       const double dfl = dfu * dli;
       dfb0 += dfl;
       dfb1 += dfl * w.cp;
@@ -643,12 +650,13 @@ MainRotorOutput EvaluateMainRotor(const MainRotorModel& rotor, const MainRotorIn
         const std::vector<double> old_l = lambda_i;
         c.SetGrid(tip_loss_radius);
         lambda_i.assign(c.elements.size(), 0.0);
+        // Nearest old element of each new one (the first of equals). Both grids increase in r, so
+        // the distance is V-shaped along the old grid and its minimum moves outward with r: one
+        // merge-like pass, not a scan of the old grid per element.
+        std::size_t best = 0;
         for (std::size_t k = 0; k < c.elements.size(); ++k) {
-          std::size_t best = 0;
-          for (std::size_t q = 1; q < old.size(); ++q) {
-            if (std::abs(old[q].r - c.elements[k].r) < std::abs(old[best].r - c.elements[k].r))
-              best = q;
-          }
+          const double r = c.elements[k].r;
+          while (best + 1 < old.size() && std::abs(old[best + 1].r - r) < std::abs(old[best].r - r)) ++best;
           lambda_i[k] = old_l[best];
         }
       }
