@@ -107,12 +107,23 @@ class Executor final : public orchestrator::JobExecutor {
     auto job = job::LoadJob(bundle);
     for (const auto& d : job.documents) holder_.Add(d.kind, d.name, d.text);
     const auto po = PortOptions(context);
-    ports::DdsTrimPort trim(participant_, job.aircraft_ref, job.aircraft->power.engine_count, po);
-    ports::DdsEnginePort engine(participant_, job.engine_ref, po);
-    ports::DdsEmissionsPort emissions(participant_, job.combustor_refs, po);
-    RequireReplicas({{"trim", WaitOn(trim.client())},
-                     {"engine", WaitOn(engine.client())},
-                     {"emissions", WaitOn(emissions.client())}});
+    std::optional<ports::DdsTrimPort> trim_port;
+    std::optional<ports::DdsEnginePort> engine_port;
+    std::optional<ports::DdsEmissionsPort> emissions_port;
+    RequireReplicas([&] {
+      emissions_port.reset();  // a second chance: the old endpoints go before the new ones
+      engine_port.reset();
+      trim_port.reset();
+      trim_port.emplace(participant_, job.aircraft_ref, job.aircraft->power.engine_count, po);
+      engine_port.emplace(participant_, job.engine_ref, po);
+      emissions_port.emplace(participant_, job.combustor_refs, po);
+      return Needed{{"trim", WaitOn(trim_port->client())},
+                    {"engine", WaitOn(engine_port->client())},
+                    {"emissions", WaitOn(emissions_port->client())}};
+    });
+    auto& trim = *trim_port;
+    auto& engine = *engine_port;
+    auto& emissions = *emissions_port;
     auto options = job.options;
     options.cancel = context.cancel;
     v1::MissionProgress p;
@@ -211,11 +222,25 @@ class Executor final : public orchestrator::JobExecutor {
   static ReplicaWait WaitOn(Client& c) {
     return {[&c](std::size_t n, Ms w) { return c.WaitForReplicas(n, w); }, [&c] { return c.ReadinessReport(); }};
   }
-  /// At least one ready replica of each client's role (else the job fails with the roles
-  /// missing), then up to --expect-replicas of each within the same wait: a set started with N
+  using Needed = std::vector<std::pair<std::string, ReplicaWait>>;
+  /// Creates the job's ports (`make_ports`) and requires their replicas (MissingReplicas). When a
+  /// role has none, the ports are created once more and the wait repeated before the job fails:
+  /// on a secure bus under load a job's fresh endpoints were seen to match none of one service's
+  /// within the 10 s (SecureBus.Roles: "request writer matched 0 reader(s)" with the service
+  /// ready for 20 s), and new endpoints are discovered afresh.
+  void RequireReplicas(const std::function<Needed()>& make_ports) const {
+    std::string error = MissingReplicas(make_ports());
+    if (error.empty()) return;
+    spdlog::warn("{}: creating the job's endpoints again and waiting once more", error);
+    error = MissingReplicas(make_ports());
+    if (!error.empty()) throw std::runtime_error(error + " (twice, the second time with new endpoints)");
+  }
+
+  /// At least one ready replica of each client's role (else the roles missing, with a report
+  /// of each), then up to --expect-replicas of each within the same wait: a set started with N
   /// replicas is used whole, not by whichever replica answered its first ping (a job that
   /// started with fewer goes on, with a warning).
-  void RequireReplicas(const std::vector<std::pair<std::string, ReplicaWait>>& clients) const {
+  std::string MissingReplicas(const Needed& clients) const {
     const Ms wait(static_cast<long>(settings_.replica_wait_s * 1000));
     std::string missing;
     std::string reports;
@@ -234,11 +259,9 @@ class Executor final : public orchestrator::JobExecutor {
         }
       }
     }
-    if (!missing.empty()) {
-      throw std::runtime_error("no ready replica of:" + missing + " in namespace '" +
-                               participant_.options().namespace_name + "' within " +
-                               std::to_string(static_cast<int>(settings_.replica_wait_s)) + " s" + reports);
-    }
+    if (missing.empty()) return {};
+    return "no ready replica of:" + missing + " in namespace '" + participant_.options().namespace_name +
+           "' within " + std::to_string(static_cast<int>(settings_.replica_wait_s)) + " s" + reports;
   }
 
   /// A study bundle: the study's tasks against DDS ports (concurrency tasks in flight, each a
@@ -248,18 +271,26 @@ class Executor final : public orchestrator::JobExecutor {
     auto study = job::LoadStudy(bundle);
     for (const auto& d : study.documents) holder_.Add(d.kind, d.name, d.text);
     const auto po = PortOptions(context);
-    ports::DdsTrimPort trim(participant_, study.aircraft_ref, study.aircraft->power.engine_count, po);
-    ports::DdsEnginePort engine(participant_, study.engine_ref, po);
+    std::optional<ports::DdsTrimPort> trim_port;
+    std::optional<ports::DdsEnginePort> engine_port;
     // A study that runs the emissions model (a sweep's missions): the port of the mission path.
     std::optional<ports::DdsEmissionsPort> emissions;
-    if (study.needs_emissions) emissions.emplace(participant_, study.combustor_refs, po);
-    // Power available travels on its own topic pair (hector/v1/engine/rating/*), its own client.
-    std::vector<std::pair<std::string, ReplicaWait>> needed = {
-        {"trim", WaitOn(trim.client())},
-        {"engine", WaitOn(engine.client())},
-        {"engine(rating)", WaitOn(engine.rating_client())}};
-    if (emissions) needed.push_back({"emissions", WaitOn(emissions->client())});
-    RequireReplicas(needed);
+    RequireReplicas([&] {
+      emissions.reset();  // a second chance: the old endpoints go before the new ones
+      engine_port.reset();
+      trim_port.reset();
+      trim_port.emplace(participant_, study.aircraft_ref, study.aircraft->power.engine_count, po);
+      engine_port.emplace(participant_, study.engine_ref, po);
+      if (study.needs_emissions) emissions.emplace(participant_, study.combustor_refs, po);
+      // Power available travels on its own topic pair (hector/v1/engine/rating/*), its own client.
+      Needed needed = {{"trim", WaitOn(trim_port->client())},
+                       {"engine", WaitOn(engine_port->client())},
+                       {"engine(rating)", WaitOn(engine_port->rating_client())}};
+      if (emissions) needed.push_back({"emissions", WaitOn(emissions->client())});
+      return needed;
+    });
+    auto& trim = *trim_port;
+    auto& engine = *engine_port;
     const auto begun = std::chrono::steady_clock::now();
     auto on_progress = [&](int done, int total) {
       const double elapsed =

@@ -11,13 +11,15 @@
 # the speed-up of the medians.
 #
 #   tests/bench/hosts_sweep.sh [BIN_DIR]      (default build/bin; BENCH_DOMAIN default 25,
-#                                              HOSTS_SWEEP_RUNS default 2)
+#                                              HOSTS_SWEEP_RUNS default 2, HOSTS_SWEEP_SCHEDULE
+#                                              sequential (default) | parallel: each mission's)
 # Needs root (network namespaces), like the multi-host tests.
 set -uo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 bin=${1:-$root/build/bin}
 domain=${BENCH_DOMAIN:-25}
 runs=${HOSTS_SWEEP_RUNS:-2}
+schedule=${HOSTS_SWEEP_SCHEDULE:-sequential}
 tag="bs$(( $$ % 10000 ))"
 work=$(mktemp -d /tmp/hector-hosts-sweep-XXXXXX)
 # shellcheck source=../support/netns.sh
@@ -80,10 +82,10 @@ for replicas in 1 2; do
       for role in trim engine emissions; do start "$h" $((h - 2)) "$ns" "$role" --threads 1; done
     done
     if nsenter --target "${NETNS_HOLDER[1]}" --mount --uts --net -- "$bin/hector" sweep "$work/sweep200.textproto" \
-        --services existing $(bus "$ns") --quiet --json "$work/$ns.json" >"$work/$ns.out" 2>&1; then
+        --services existing --schedule "$schedule" $(bus "$ns") --quiet --json "$work/$ns.json" >"$work/$ns.out" 2>&1; then
       t=$(wall "$work/$ns.json")
       times+=("$t")
-      echo "$replicas replica(s), run $run: 200 missions in $t s"
+      echo "$replicas replica(s), $schedule schedule, run $run: 200 missions in $t s"
     else
       echo "$replicas replica(s), run $run: the sweep failed: $(tail -3 "$work/$ns.out")" >&2
     fi

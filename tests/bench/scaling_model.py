@@ -23,8 +23,8 @@ What is modelled
     (flight segments) then one engine request of 1 point, each waiting for the previous — then the
     emissions batches (16 points, all in flight); or the parallel schedule — per iteration every
     trim batch (16 points) at once, each reply's engine batch at once.
-Counts per PATM-like job (633 trim, 1063 engine, 1065 emissions points over 3 iterations) are the
-PATM's own provenance.
+Counts per PATM-like job (633 trim, 637 engine, 1065 emissions points over 3 iterations) are the
+PATM's own provenance (the idle engine points are requested once per run since issue 18).
 
   scaling_model.py [--hosts 1,2,8,32,128] [--study sweep|payload-range] [--schedule sequential|parallel]
   scaling_model.py --validate   # the measured 1-host rows the model must reproduce
@@ -213,12 +213,14 @@ def main():
     p.add_argument("--schedule", choices=["sequential", "parallel"], default="sequential")
     p.add_argument("--discovery", choices=["simple", "server"], default="simple")
     # measured inputs (docs/benchmarks.md; make bench, hector-rpc-bench, the discovery bench)
-    p.add_argument("--trim-us", type=float, default=467.0, help="warm trim, make bench")
-    p.add_argument("--engine-us", type=float, default=40.4, help="warm engine point, make bench")
-    p.add_argument("--chain-us", type=float, default=295.0, help="warm reactor chain, make bench")
-    p.add_argument("--rtt-us", type=float, default=140.0, help="loopback round trip, 1 in flight (make bench)")
-    p.add_argument("--orch-request-us", type=float, default=28.4,
-                   help="client CPU per request: 1 / 35,217 requests/s at 64 in flight")
+    p.add_argument("--trim-us", type=float, default=387.0, help="warm trim, make bench (f08b90e)")
+    p.add_argument("--engine-us", type=float, default=40.2, help="warm engine point, make bench (f08b90e)")
+    p.add_argument("--chain-us", type=float, default=292.0, help="warm reactor chain, make bench (f08b90e)")
+    p.add_argument("--rtt-us", type=float, default=136.0, help="loopback round trip, 1 in flight (make bench, f08b90e)")
+    p.add_argument("--orch-request-us", type=float, default=108.0,
+                   help="orchestrator CPU per request, measured in the 200-mission sweep of make "
+                        "bench-hosts (f08b90e, 1 replica: 28.9 s for 200 x 1336 requests); "
+                        "hector-rpc-bench's 28.4 us (35,217 requests/s at 64 in flight) is the floor")
     p.add_argument("--server-request-us", type=float, default=28.4,
                    help="service CPU per request (taken as the client's: same decode/encode work)")
     p.add_argument("--latency-us", type=float, default=100.0, help="one-way LAN latency (assumed)")
@@ -236,12 +238,12 @@ def main():
     a = p.parse_args()
     if not a.jobs:
         a.jobs = 200 if a.study == "sweep" else 11
-    # a sweep job: one PATM (its provenance: 633 trim, 1063 engine, 1065 emissions points over 3
-    # fuel iterations). A payload-range job: one of the paper study's 11 points, whose 4 missions
+    # a sweep job: one PATM (its provenance at f08b90e: 633 trim, 637 engine — the idle points once
+    # per run — and 1065 emissions points over 3 fuel iterations). A payload-range job: one of the paper study's 11 points, whose 4 missions
     # (shortest, first guess, two secant steps) run one after the other; 2910 trim / 6078 engine
     # points over its 44 missions, no emissions.
     if a.study == "sweep":
-        a.trim_points, a.engine_points, a.emissions_points, a.iterations, a.passes = 633, 1063, 1065, 3, 1
+        a.trim_points, a.engine_points, a.emissions_points, a.iterations, a.passes = 633, 637, 1065, 3, 1
     else:
         a.trim_points, a.engine_points, a.emissions_points, a.iterations, a.passes = 66, 138, 0, 1, 4
 

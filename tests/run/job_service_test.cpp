@@ -206,6 +206,36 @@ TEST(JobService, TwoOrchestratorsEachServeTheJobsTheyAccepted) {
   EXPECT_NE(unknown.err.find("no job 'orch-a/999' on orchestrator orch-a"), std::string::npos) << unknown.err;
 }
 
+// A job whose first wait for replicas ends without one role (the trim service is not started yet)
+// creates its endpoints again and waits once more: a trim service started meanwhile serves it.
+TEST(JobService, AJobWithoutAReplicaWaitsASecondTimeOnNewEndpoints) {
+  Bus bus(0);
+  for (const char* role : {"engine", "emissions"}) {
+    SpawnOptions o;
+    o.stderr_path = bus.dir + "/" + role + ".log";
+    bus.services.push_back(ChildProcess::Spawn(
+        {BinPath(std::string("hector-") + role), "--domain-id", bus.domain, "--namespace", bus.ns}, o));
+  }
+  bus.StartOrchestrator("orch-a", {"--replica-wait", "4"});
+  ASSERT_TRUE(bus.OrchestratorsReady({"orch-a"}));
+  const std::string job = bus.Submit(ShortMission());
+  ASSERT_FALSE(job.empty());
+  const std::string log = bus.dir + "/orch-a-0.log";
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  while (ReadText(log).find("creating the job's endpoints again") == std::string::npos &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(50ms);
+  }
+  ASSERT_NE(ReadText(log).find("no ready replica of: trim"), std::string::npos) << ReadText(log);
+  SpawnOptions o;
+  o.stderr_path = bus.dir + "/trim.log";
+  bus.services.push_back(ChildProcess::Spawn(
+      {BinPath("hector-trim"), "--domain-id", bus.domain, "--namespace", bus.ns}, o));
+  auto w = bus.Run({"watch", job}, 120s);
+  EXPECT_EQ(w.exit_code, 0) << w.out << w.err << ReadText(log);
+  EXPECT_EQ(bus.Status(job)["state"], "succeeded") << ReadText(log);
+}
+
 TEST(JobService, AFullQueueAnswersBusyAndSubmitFallsOverToTheOtherOrchestrator) {
   Bus bus(1);
   bus.StartOrchestrator("orch-a", {"--max-queued", "1"});
