@@ -93,8 +93,28 @@ ServiceSession OpenServices(const std::string& mode, int replicas, const dds::Co
     // rather start its own.
     const bool secure = !s.use.identity.empty();
     const bool existing = mode == "existing";
-    auto ready = ReadyRoles(*s.participant, std::chrono::milliseconds(secure ? 8000 : 2000), roles,
-                            std::chrono::milliseconds(existing ? (secure ? 30000 : 10000) : (secure ? 10000 : 6000)));
+    // On a secure bus, `existing` lists in three rounds of 10 s, each (after the first) from a new
+    // participant: Fast DDS 2.9 gives up a PKI-DH handshake after a fixed number of resends, and
+    // a participant whose handshake with one service was abandoned never sees it (a clean-clone
+    // suite: the CLI saw three of four services for 30 s, all four ready for 20 s); a new
+    // participant authenticates afresh.
+    const int rounds = existing && secure ? 3 : 1;
+    const auto round_wait =
+        std::chrono::milliseconds(existing ? 10000 : (secure ? 10000 : 6000));
+    std::set<std::string> ready;
+    for (int round = 0; round < rounds; ++round) {
+      if (round > 0) {
+        std::string missing;
+        for (const auto& r : roles) {
+          if (ready.count(r) == 0) missing += " hector-" + r;
+        }
+        std::fprintf(stderr, "hector: --services existing: not ready after %d s:%s; listing again from a new participant\n",
+                     10 * round, missing.c_str());
+        make_participant();
+      }
+      ready = ReadyRoles(*s.participant, std::chrono::milliseconds(secure ? 8000 : 2000), roles, round_wait);
+      if (std::all_of(roles.begin(), roles.end(), [&](const std::string& r) { return ready.count(r) != 0; })) break;
+    }
     std::string missing;
     for (const auto& r : roles) {
       if (ready.count(r) == 0) missing += " hector-" + r;
