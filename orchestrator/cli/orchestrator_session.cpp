@@ -94,10 +94,9 @@ ServiceSession OpenServices(const std::string& mode, int replicas, const dds::Co
     const bool secure = !s.use.identity.empty();
     const bool existing = mode == "existing";
     // On a secure bus, `existing` lists in three rounds of 10 s, each (after the first) from a new
-    // participant: Fast DDS 2.9 gives up a PKI-DH handshake after a fixed number of resends, and
-    // a participant whose handshake with one service was abandoned never sees it (a clean-clone
-    // suite: the CLI saw three of four services for 30 s, all four ready for 20 s); a new
-    // participant authenticates afresh.
+    // participant (docs/security.md, quirk 8): a clean-clone suite's CLI saw three of four
+    // services for 30 s, all four ready for 20 s; a new participant is discovered and
+    // authenticated afresh (Fast DDS 2.9's handshake resends are a fixed number).
     const int rounds = existing && secure ? 3 : 1;
     const auto round_wait =
         std::chrono::milliseconds(existing ? 10000 : (secure ? 10000 : 6000));
