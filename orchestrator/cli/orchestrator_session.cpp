@@ -101,23 +101,23 @@ ServiceSession OpenServices(const std::string& mode, int replicas, const dds::Co
     const auto round_wait =
         std::chrono::milliseconds(existing ? 10000 : (secure ? 10000 : 6000));
     std::set<std::string> ready;
+    auto missing_roles = [&] {
+      std::string missing;
+      for (const auto& r : roles) {
+        if (ready.count(r) == 0) missing += " hector-" + r;
+      }
+      return missing;
+    };
     for (int round = 0; round < rounds; ++round) {
       if (round > 0) {
-        std::string missing;
-        for (const auto& r : roles) {
-          if (ready.count(r) == 0) missing += " hector-" + r;
-        }
         std::fprintf(stderr, "hector: --services existing: not ready after %d s:%s; listing again from a new participant\n",
-                     10 * round, missing.c_str());
+                     10 * round, missing_roles().c_str());
         make_participant();
       }
       ready = ReadyRoles(*s.participant, std::chrono::milliseconds(secure ? 8000 : 2000), roles, round_wait);
-      if (std::all_of(roles.begin(), roles.end(), [&](const std::string& r) { return ready.count(r) != 0; })) break;
+      if (missing_roles().empty()) break;
     }
-    std::string missing;
-    for (const auto& r : roles) {
-      if (ready.count(r) == 0) missing += " hector-" + r;
-    }
+    const std::string missing = missing_roles();
     if (!missing.empty()) {
       if (mode == "existing") {
         throw std::runtime_error("--services existing: not ready and compatible in namespace '" +

@@ -106,24 +106,14 @@ class Executor final : public orchestrator::JobExecutor {
     if (job::IsStudyBundle(bundle)) return RunStudy(bundle, context, started);
     auto job = job::LoadJob(bundle);
     for (const auto& d : job.documents) holder_.Add(d.kind, d.name, d.text);
-    const auto po = PortOptions(context);
-    std::optional<ports::DdsTrimPort> trim_port;
-    std::optional<ports::DdsEnginePort> engine_port;
-    std::optional<ports::DdsEmissionsPort> emissions_port;
+    JobPorts job_ports;
     RequireReplicas([&] {
-      emissions_port.reset();  // a second chance: the old endpoints go before the new ones
-      engine_port.reset();
-      trim_port.reset();
-      trim_port.emplace(participant_, job.aircraft_ref, job.aircraft->power.engine_count, po);
-      engine_port.emplace(participant_, job.engine_ref, po);
-      emissions_port.emplace(participant_, job.combustor_refs, po);
-      return Needed{{"trim", WaitOn(trim_port->client())},
-                    {"engine", WaitOn(engine_port->client())},
-                    {"emissions", WaitOn(emissions_port->client())}};
+      return job_ports.Open(participant_, job.aircraft_ref, job.aircraft->power.engine_count, job.engine_ref,
+                        &job.combustor_refs, /*rating=*/false, PortOptions(context));
     });
-    auto& trim = *trim_port;
-    auto& engine = *engine_port;
-    auto& emissions = *emissions_port;
+    auto& trim = *job_ports.trim;
+    auto& engine = *job_ports.engine;
+    auto& emissions = *job_ports.emissions;
     auto options = job.options;
     options.cancel = context.cancel;
     v1::MissionProgress p;
@@ -212,8 +202,7 @@ class Executor final : public orchestrator::JobExecutor {
     return po;
   }
 
-  /// Waits up to --replica-wait for a ready replica behind each client; throws naming every
-  /// one without.
+  /// How to wait for the replicas behind one client, and why there are none.
   struct ReplicaWait {
     std::function<bool(std::size_t, Ms)> ready;
     std::function<std::string()> report;  // why not (RequestClient::ReadinessReport)
@@ -223,6 +212,30 @@ class Executor final : public orchestrator::JobExecutor {
     return {[&c](std::size_t n, Ms w) { return c.WaitForReplicas(n, w); }, [&c] { return c.ReadinessReport(); }};
   }
   using Needed = std::vector<std::pair<std::string, ReplicaWait>>;
+
+  /// The DDS ports of one job. Open creates them (the previous ones, if any, go first) and names
+  /// the clients whose replicas the job needs; power available travels on its own topic pair
+  /// (hector/v1/engine/rating/*) with its own client (`rating`: studies).
+  struct JobPorts {
+    std::optional<ports::DdsTrimPort> trim;
+    std::optional<ports::DdsEnginePort> engine;
+    std::optional<ports::DdsEmissionsPort> emissions;
+
+    Needed Open(dds::Participant& participant, const v1::ModelRef& aircraft, int engine_count,
+                const v1::ModelRef& engine_model, const std::map<std::string, v1::ModelRef>* combustors,
+                bool rating, const ports::DdsPortOptions& po) {
+      emissions.reset();
+      engine.reset();
+      trim.reset();
+      trim.emplace(participant, aircraft, engine_count, po);
+      engine.emplace(participant, engine_model, po);
+      if (combustors != nullptr) emissions.emplace(participant, *combustors, po);
+      Needed needed = {{"trim", WaitOn(trim->client())}, {"engine", WaitOn(engine->client())}};
+      if (rating) needed.push_back({"engine(rating)", WaitOn(engine->rating_client())});
+      if (emissions) needed.push_back({"emissions", WaitOn(emissions->client())});
+      return needed;
+    }
+  };
   /// Creates the job's ports (`make_ports`) and requires their replicas (MissingReplicas). When a
   /// role has none, the ports are created once more and the wait repeated before the job fails:
   /// on a secure bus under load a job's fresh endpoints were seen to match none of one service's
@@ -270,27 +283,16 @@ class Executor final : public orchestrator::JobExecutor {
                                     std::chrono::steady_clock::time_point started) {
     auto study = job::LoadStudy(bundle);
     for (const auto& d : study.documents) holder_.Add(d.kind, d.name, d.text);
-    const auto po = PortOptions(context);
-    std::optional<ports::DdsTrimPort> trim_port;
-    std::optional<ports::DdsEnginePort> engine_port;
-    // A study that runs the emissions model (a sweep's missions): the port of the mission path.
-    std::optional<ports::DdsEmissionsPort> emissions;
+    JobPorts job_ports;
+    // A study that runs the emissions model (a sweep's missions) has the mission path's port.
     RequireReplicas([&] {
-      emissions.reset();  // a second chance: the old endpoints go before the new ones
-      engine_port.reset();
-      trim_port.reset();
-      trim_port.emplace(participant_, study.aircraft_ref, study.aircraft->power.engine_count, po);
-      engine_port.emplace(participant_, study.engine_ref, po);
-      if (study.needs_emissions) emissions.emplace(participant_, study.combustor_refs, po);
-      // Power available travels on its own topic pair (hector/v1/engine/rating/*), its own client.
-      Needed needed = {{"trim", WaitOn(trim_port->client())},
-                       {"engine", WaitOn(engine_port->client())},
-                       {"engine(rating)", WaitOn(engine_port->rating_client())}};
-      if (emissions) needed.push_back({"emissions", WaitOn(emissions->client())});
-      return needed;
+      return job_ports.Open(participant_, study.aircraft_ref, study.aircraft->power.engine_count, study.engine_ref,
+                        study.needs_emissions ? &study.combustor_refs : nullptr, /*rating=*/true,
+                        PortOptions(context));
     });
-    auto& trim = *trim_port;
-    auto& engine = *engine_port;
+    auto& trim = *job_ports.trim;
+    auto& engine = *job_ports.engine;
+    auto& emissions = job_ports.emissions;
     const auto begun = std::chrono::steady_clock::now();
     auto on_progress = [&](int done, int total) {
       const double elapsed =

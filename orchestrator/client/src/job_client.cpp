@@ -222,6 +222,13 @@ struct JobClient::Impl {
     return FromWire(it->second.second.info());
   }
 
+  /// kUnavailable: no orchestrator answered within the orchestrator wait.
+  JobError NoOrchestrator() const {
+    return JobError("kUnavailable", "no hector-orchestrator answered in namespace '" +
+                                        participant.options().namespace_name + "' within " +
+                                        std::to_string(options.orchestrator_wait.count() / 1000) + " s");
+  }
+
   /// Read-only: waits until `n` progress writers are matched and the last of them has been for
   /// 1 s (a writer's history arrives right after its match), at most 10 s in all: a list from
   /// the progress topic read before then misses jobs (SecureBus.Roles: `status` listed none).
@@ -313,11 +320,7 @@ std::vector<std::string> JobClient::Orchestrators(std::chrono::milliseconds wait
 
 std::vector<std::string> JobClient::RequireOrchestrators() {
   auto ready = Orchestrators(impl_->options.orchestrator_wait);
-  if (ready.empty()) {
-    throw JobError("kUnavailable", "no hector-orchestrator answered in namespace '" +
-                                       impl_->participant.options().namespace_name + "' within " +
-                                       std::to_string(impl_->options.orchestrator_wait.count() / 1000) + " s");
-  }
+  if (ready.empty()) throw impl_->NoOrchestrator();
   return ready;
 }
 
@@ -340,11 +343,7 @@ JobStatus JobClient::Submit(const std::string& bundle, int priority, std::string
       orchestrators = impl_->client->ReadyReplicas();
     }
   }
-  if (orchestrators.empty()) {
-    throw JobError("kUnavailable", "no hector-orchestrator answered in namespace '" +
-                                       impl_->participant.options().namespace_name + "' within " +
-                                       std::to_string(impl_->options.orchestrator_wait.count() / 1000) + " s");
-  }
+  if (orchestrators.empty()) throw impl_->NoOrchestrator();
   {
     // Every orchestrator's progress writer matched before the job exists, so a watch of a short
     // job sees its progress, not only its end (bounded: a late match only loses intermediate

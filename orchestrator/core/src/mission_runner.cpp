@@ -418,7 +418,6 @@ class Runner {
       IdleBatch b;
       std::vector<EngineQuery> q(unique.begin() + static_cast<std::ptrdiff_t>(i),
                                  unique.begin() + static_cast<std::ptrdiff_t>(std::min(unique.size(), i + batch)));
-      b.first = i;
       b.count = q.size();
       engine_points_ += static_cast<int>(q.size());
       try {
@@ -1178,7 +1177,7 @@ class Runner {
   int trim_points_ = 0;
   int engine_points_ = 0;
   struct IdleBatch {
-    size_t first = 0, count = 0;  // distinct idle points [first, first + count)
+    size_t count = 0;  // distinct idle points it carries (batches arrive in order of their points)
     std::future<std::vector<EngineAnswer>> fut;
   };
   bool idle_submitted_ = false;
