@@ -19,9 +19,9 @@ What is modelled
   * Discovery: a start-up cost before the first request, t0 + k * n^2 for n participants
     (simple discovery: every participant matches every other one's endpoints), fitted to the
     measured ready time of 12 participants; with a discovery server, t0 + k_ds * n.
-  * A job (mission): the sequential schedule — per fuel iteration, per segment, one trim request
-    (flight segments) then one engine request of 1 point, each waiting for the previous — then the
-    emissions batches (16 points, all in flight); or the parallel schedule — per iteration every
+  * A job (mission): the sequential schedule — per fuel iteration, per flight segment k, trim k
+    (1 point) in flight beside engine k - 1, each pair waiting for the previous one; the idle
+    points once per run — then the emissions batches (16 points, all in flight); or the parallel schedule — per iteration every
     trim batch (16 points) at once, each reply's engine batch at once.
 Counts per PATM-like job (633 trim, 637 engine, 1065 emissions points over 3 iterations) are the
 PATM's own provenance (the idle engine points are requested once per run since issue 18).
@@ -130,16 +130,17 @@ class Model:
 
         def mission():
             if a.schedule == "sequential":
-                engine_per_it = a.engine_points / a.iterations
-                flight_ratio = (a.trim_points / a.iterations) / engine_per_it
-                for _ in range(a.iterations):
-                    acc = 0.0
-                    for _ in range(int(round(engine_per_it))):
-                        acc += flight_ratio
-                        if acc >= 1.0:
-                            acc -= 1.0
-                            yield [("trim", 1)]
-                        yield [("engine", 1)]
+                # Per flight segment k one wave: trim k beside engine k - 1 (the mass one segment
+                # behind, docs/models/mission.md); the idle points (engine - trim points) once
+                # per run, in batches of 16 beside the first trim.
+                flights = int(round(a.trim_points / a.iterations))
+                idle = max(0, int(round(a.engine_points - a.trim_points)))
+                idle_wave = [("engine", min(16, idle - i)) for i in range(0, idle, 16)]
+                for it in range(a.iterations):
+                    for j in range(flights):
+                        wave = [("trim", 1)] + ([("engine", 1)] if j > 0 else [])
+                        yield wave + (idle_wave if it == 0 and j == 0 else [])
+                    yield [("engine", 1)]
             else:
                 for _ in range(a.iterations):
                     batches = max(1, round(a.trim_points / a.iterations / 16))

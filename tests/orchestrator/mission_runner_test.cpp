@@ -150,28 +150,77 @@ TEST(MissionRunner, TotalsEqualTheClosedFormTrapezoid) {
   EXPECT_DOUBLE_EQ(r.range_km, profile.range_m / 1000.0);
 }
 
+/// F(tau_k) over midpoint rates r (mission_runner.hpp).
+double CumulativeAt(const std::vector<Segment>& s, const std::vector<double>& r, size_t k) {
+  double f = r[0] * (Mid(s[0]) - s[0].t_start_s);
+  for (size_t j = 1; j <= k; ++j) f += 0.5 * (r[j - 1] + r[j]) * (Mid(s[j]) - Mid(s[j - 1]));
+  return f;
+}
+
+/// B_k = F(tau_{k-1}) + r_{k-1} (t_k - tau_{k-1}) over rates r.
+double Burnt(const std::vector<Segment>& s, const std::vector<double>& r, size_t k) {
+  return k == 0 ? 0.0 : CumulativeAt(s, r, k - 1) + r[k - 1] * (s[k].t_start_s - Mid(s[k - 1]));
+}
+
 TEST(MissionRunner, MassOfEachSegmentIsTakeoffMassLessFuelBurntBeforeIt) {
   const auto profile = StandardProfile();
+  const auto& s = profile.segments;
+  const double max_hp = 313e3 / units::kWattsPerHorsepower;
+  std::vector<double> guess;  // the FOCA guess rates (FirstGuessComesFromFocaFuelFlow)
+  for (const auto& seg : s) {
+    const double p_hp = seg.kind == SegmentKind::kGroundIdle ? 0.2 * max_hp / 2.0 : 0.65 * max_hp;
+    guess.push_back(2.0 * foca::FuelFlow_kg_per_s(p_hp, max_hp));
+  }
+  for (auto schedule : {Schedule::kSequential, Schedule::kParallel}) {
+    SCOPED_TRACE(ScheduleName(schedule));
+    FakePorts fakes;
+    auto opt = BaseOptions();
+    opt.schedule = schedule;
+    // iteration -> per segment: all-engine fuel rate, AUM
+    std::map<int, std::vector<double>> rates;
+    std::map<int, std::vector<double>> aum;
+    opt.on_segment = [&](int iteration, const SegmentRecord& rec) {
+      rates[iteration].resize(s.size(), 0.0);
+      aum[iteration].resize(s.size(), 0.0);
+      rates[iteration][static_cast<size_t>(rec.index)] = rec.total_fuel_flow_kg_per_s;
+      aum[iteration][static_cast<size_t>(rec.index)] = rec.aum_kg;
+    };
+    const auto r = RunMission("standard", profile, fakes.ports(), opt);
+    ASSERT_TRUE(r.converged);
+    ASSERT_GE(r.iterations, 2);
+    for (int it = 1; it <= r.iterations; ++it) {
+      SCOPED_TRACE("iteration " + std::to_string(it));
+      const double takeoff_fuel = r.history[static_cast<size_t>(it - 1)].takeoff_fuel_kg;
+      const auto& now = rates.at(it);
+      const auto& before = it > 1 ? rates.at(it - 1) : guess;  // iteration 1: the FOCA guess
+      for (size_t k = 0; k < s.size(); ++k) {
+        // Sequential: r_0..r_{k-2} of the iteration and r_{k-1} of the one before (iteration 1:
+        // r_{k-2} of the iteration, the guess for k = 1); parallel: every rate of the one before.
+        std::vector<double> used = schedule == Schedule::kParallel ? before : now;
+        if (schedule == Schedule::kSequential && k > 0) {
+          used[k - 1] = it > 1 || k == 1 ? before[k - 1] : now[k - 2];
+        }
+        EXPECT_NEAR(aum.at(it)[k], 2200.0 + takeoff_fuel - Burnt(s, used, k), 1e-9) << k;
+      }
+    }
+    for (size_t k = 0; k < s.size(); ++k) {
+      EXPECT_EQ(r.segments[k].total_fuel_flow_kg_per_s, rates.at(r.iterations)[k]) << k;
+      EXPECT_EQ(r.segments[k].aum_kg, aum.at(r.iterations)[k]) << k;
+    }
+    EXPECT_NEAR(r.takeoff_mass_kg, 2200.0 + r.takeoff_fuel_kg, 1e-12);
+  }
+  // A run of one iteration (the payload-range study's passes) is its own result: the sequential
+  // schedule's strict order, every rate from the iteration itself.
   FakePorts fakes;
   auto opt = BaseOptions();
-  const auto r = RunMission("standard", profile, fakes.ports(), opt);
-  ASSERT_TRUE(r.converged);
-  const auto& s = profile.segments;
-  // B_k = F(tau_{k-1}) + r_{k-1} (t_k - tau_{k-1}), rates from the same (final) iteration.
-  double cum = 0.0;
+  opt.max_iterations = 1;
+  const auto one = RunMission("standard", profile, fakes.ports(), opt);
+  ASSERT_EQ(one.segments.size(), s.size());
+  std::vector<double> now;
+  for (const auto& rec : one.segments) now.push_back(rec.total_fuel_flow_kg_per_s);
   for (size_t k = 0; k < s.size(); ++k) {
-    const double r_k = r.segments[k].total_fuel_flow_kg_per_s;
-    double burnt = 0.0;
-    if (k > 0) {
-      const double r_prev = r.segments[k - 1].total_fuel_flow_kg_per_s;
-      burnt = cum + r_prev * (s[k].t_start_s - Mid(s[k - 1]));
-      cum += 0.5 * (r_prev + r_k) * (Mid(s[k]) - Mid(s[k - 1]));
-    } else {
-      cum = r_k * (Mid(s[0]) - s[0].t_start_s);
-    }
-    EXPECT_NEAR(r.segments[k].aum_kg, 2200.0 + r.takeoff_fuel_kg - burnt, 1e-9) << k;
+    EXPECT_NEAR(one.segments[k].aum_kg, 2200.0 + one.takeoff_fuel_kg - Burnt(s, now, k), 1e-9) << k;
   }
-  EXPECT_NEAR(r.takeoff_mass_kg, 2200.0 + r.takeoff_fuel_kg, 1e-12);
 }
 
 TEST(MissionRunner, IdleSegmentsSkipTrimAndShareTheIdlePower) {

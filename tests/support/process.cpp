@@ -33,7 +33,9 @@ const char* PidDir() {
 
 void RecordPid(pid_t pid) {
   const char* dir = PidDir();
-  std::ofstream(std::string(dir) + "/" + std::to_string(pid)) << pid << "\n";
+  // The recording test's pid beside the child's: cleanup.sh leaves the children of a test that
+  // is still running (a unit or validation test beside the fixture's clean-up) alone.
+  std::ofstream(std::string(dir) + "/" + std::to_string(pid)) << pid << " " << getpid() << "\n";
 }
 
 void ForgetPid(pid_t pid) {

@@ -471,39 +471,35 @@ class Runner {
   }
 
   // ---------------------------------------------------------------- schedules
-  /// Sequential (Gauss–Seidel in time). Returns false if the run stopped.
-  bool IterateSequential(int iteration, double takeoff_fuel_kg, std::vector<SegState>& st) {
-    std::vector<double> r(n_, 0.0);
+  /// Sequential (Gauss–Seidel in time; mission_runner.hpp). Returns false if the run stopped.
+  ///
+  /// The mass one segment behind (unless the run has one iteration): per segment k, the mass from
+  /// this iteration's rates of segments < k - 1 and a prediction of r_{k-1} (held in r[k - 1]
+  /// until its engine answer replaces it); trim k submitted (warm start: trim k - 1); engine
+  /// k - 1 awaited and checked while trim k computes; trim k awaited and checked; engine k
+  /// submitted (warm start: engine k - 1). The engine round trip is off the critical path; the
+  /// checks stay in segment order. Strict (max_iterations 1): engine k - 1 awaited first.
+  bool IterateSequential(int iteration, double takeoff_fuel_kg, const std::vector<double>& prev_rates,
+                         std::vector<SegState>& st) {
+    // A run of one iteration (the payload-range study's passes) is its own result: strict.
+    const bool lag = opt_.max_iterations > 1;
+    std::vector<double> r = prev_rates;  // r[k - 1] predicted until engine k - 1 is in
     std::vector<double> trim_ws;
     std::vector<double> engine_ws;
-    double cum_prev = 0.0;
+    size_t engines_in = 0;   // segments 0 .. engines_in - 1 have their engine answer
+    double cum_exact = 0.0;  // F(tau_{engines_in - 1})
     if (!SubmitIdle(iteration)) return false;
-    for (size_t k = 0; k < n_; ++k) {
-      if (Cancelled()) return Cancel(k);
+    struct Pending {
+      size_t k = 0;
+      bool active = false;
+      std::future<std::vector<EngineAnswer>> fut;  // invalid for an idle segment
+    } pending;
+    // Awaits, checks and records the pending engine point; false if the run stops.
+    auto finish_engine = [&]() -> bool {
+      if (!pending.active) return true;
+      pending.active = false;
+      const size_t k = pending.k;
       auto& s = st[k];
-      s = SegState{};
-      s.aum_kg = Aum(k, takeoff_fuel_kg, BurntBefore(segs_, r, k, cum_prev));
-      if (!IsIdle(segs_[k])) {
-        std::vector<TrimAnswer> a;
-        try {
-          a = ports_.trim
-                  ->Submit({MakeTrimQuery(segs_[k], s.aum_kg, opt_.isa_deviation_K, trim_ws)})
-                  .get();
-        } catch (const std::exception& e) {
-          PortFailure(static_cast<int>(k), iteration, "trim", e.what());
-          return false;
-        }
-        if (a.size() != 1) {
-          PortFailure(static_cast<int>(k), iteration, "trim", "expected 1 answer");
-          return false;
-        }
-        s.trim = std::move(a[0]);
-        ++trim_points_;
-      }
-      ApplyTrim(k, s);
-      if (!CheckTrim(k, s, iteration)) return Stop(k);
-      if (!IsIdle(segs_[k])) trim_ws = s.trim.warm_start;
-      if (Cancelled()) return Cancel(k);
       if (IsIdle(segs_[k])) {
         const EngineAnswer* idle = IdleAnswer(k, iteration);
         if (idle == nullptr) return false;
@@ -511,10 +507,7 @@ class Runner {
       } else {
         std::vector<EngineAnswer> e;
         try {
-          e = ports_.engine
-                  ->Submit({MakeEngineQuery(segs_[k], s.per_engine_power_W, opt_.isa_deviation_K,
-                                            engine_ws)})
-                  .get();
+          e = pending.fut.get();
         } catch (const std::exception& ex) {
           PortFailure(static_cast<int>(k), iteration, "engine", ex.what());
           return false;
@@ -524,22 +517,96 @@ class Runner {
           return false;
         }
         s.engine = std::move(e[0]);
-        ++engine_points_;
       }
       s.evaluated = true;
       if (!CheckEngine(k, s, iteration)) return Stop(k);
       if (!IsIdle(segs_[k])) engine_ws = s.engine.warm_start;
       s.fuel_rate_kg_per_s = engines_ * s.engine.fuel_flow_kg_per_s;
       r[k] = s.fuel_rate_kg_per_s;
-      cum_prev = CumulativeAtMid(segs_, r, k, cum_prev);
+      cum_exact = CumulativeAtMid(segs_, r, k, cum_exact);
+      engines_in = k + 1;
       if (opt_.on_segment) {
         SegmentRecord rec = FlightRecord(k, s);
-        rec.cumulative_fuel_kg = cum_prev;
+        rec.cumulative_fuel_kg = cum_exact;
         opt_.on_segment(iteration, rec);
       }
       Progress(MissionProgress::Stage::kFlight, iteration, k, k + 1, n_);
+      return true;
+    };
+    // A trim in flight when the run stops is awaited (its answer unused) so no request outlives
+    // the iteration.
+    auto abandon = [](std::future<std::vector<TrimAnswer>>& fut) {
+      if (!fut.valid()) return;
+      try {
+        fut.get();
+      } catch (const std::exception&) {
+      }
+    };
+    for (size_t k = 0; k < n_; ++k) {
+      if (Cancelled()) {
+        if (!finish_engine()) return false;
+        return Cancel(k);
+      }
+      if (!lag && !finish_engine()) return false;
+      auto& s = st[k];
+      s = SegState{};
+      // The prediction of r[k - 1]: the previous iteration's (in r since the start), in
+      // iteration 1 the rate of segment k - 2 (the FOCA guess for k = 1).
+      if (lag && iteration == 1 && k >= 2 && engines_in == k - 1) r[k - 1] = r[k - 2];
+      // F(tau_{k-1}): exact when engine k - 1 is in, else with the predicted r[k - 1].
+      const double cum_mid_prev = k == 0 || engines_in == k
+                                      ? cum_exact
+                                      : CumulativeAtMid(segs_, r, k - 1, cum_exact);
+      s.aum_kg = Aum(k, takeoff_fuel_kg, BurntBefore(segs_, r, k, cum_mid_prev));
+      std::future<std::vector<TrimAnswer>> trim_fut;
+      if (!IsIdle(segs_[k])) {
+        try {
+          trim_fut = ports_.trim->Submit(
+              {MakeTrimQuery(segs_[k], s.aum_kg, opt_.isa_deviation_K, trim_ws)});
+        } catch (const std::exception& e) {
+          if (!finish_engine()) return false;
+          PortFailure(static_cast<int>(k), iteration, "trim", e.what());
+          return false;
+        }
+        ++trim_points_;
+      }
+      if (!finish_engine()) {
+        abandon(trim_fut);
+        return false;
+      }
+      if (!IsIdle(segs_[k])) {
+        std::vector<TrimAnswer> a;
+        try {
+          a = trim_fut.get();
+        } catch (const std::exception& e) {
+          PortFailure(static_cast<int>(k), iteration, "trim", e.what());
+          return false;
+        }
+        if (a.size() != 1) {
+          PortFailure(static_cast<int>(k), iteration, "trim", "expected 1 answer");
+          return false;
+        }
+        s.trim = std::move(a[0]);
+      }
+      ApplyTrim(k, s);
+      if (!CheckTrim(k, s, iteration)) return Stop(k);
+      if (!IsIdle(segs_[k])) trim_ws = s.trim.warm_start;
+      if (Cancelled()) return Cancel(k);
+      pending = Pending{};
+      pending.k = k;
+      pending.active = true;
+      if (!IsIdle(segs_[k])) {
+        try {
+          pending.fut = ports_.engine->Submit({MakeEngineQuery(
+              segs_[k], s.per_engine_power_W, opt_.isa_deviation_K, engine_ws)});
+        } catch (const std::exception& ex) {
+          PortFailure(static_cast<int>(k), iteration, "engine", ex.what());
+          return false;
+        }
+        ++engine_points_;
+      }
     }
-    return true;
+    return finish_engine();
   }
 
   /// Parallel (Jacobi): AUM from the previous iteration's rates, every request of the iteration
@@ -796,7 +863,7 @@ class Runner {
       engine_points_ = 0;
       used_takeoff_fuel = takeoff_fuel;
       const bool ok = opt_.schedule == Schedule::kSequential
-                          ? IterateSequential(iteration, takeoff_fuel, st)
+                          ? IterateSequential(iteration, takeoff_fuel, prev_rates, st)
                           : IterateParallel(iteration, takeoff_fuel, prev_rates, prev, st);
       result_.iterations = iteration;
       if (!ok) {

@@ -17,9 +17,15 @@
 // Mass: AUM_k = OW + payload_k + takeoff_fuel - B_k, with B_k the fuel burnt up to the start of
 // segment k estimated from the rates before it: B_0 = 0, B_k = F(tau_{k-1}) + r_{k-1} (t_k -
 // tau_{k-1}) — an explicit function of r_0..r_{k-1}, so both schedules share one fixed point.
-// `sequential` takes those rates from the current iteration (Gauss–Seidel in time, the paper);
-// `parallel` from the previous iteration (Jacobi; the first iteration uses the FOCA guess rates)
-// and submits every segment of the iteration before awaiting any reply.
+// `sequential` (Gauss–Seidel in time, the paper) takes r_0..r_{k-2} from the current iteration
+// and r_{k-1} from the previous one — in the first iteration r_{k-2} in its place (r_0: the FOCA
+// guess) — so that trim k is sent beside engine k - 1 instead of after it and only the trims'
+// round trips are in series; r_{k-1} moves B_k by ~dt x its change between iterations (~1e-5 kg
+// once converged), the fixed point is the same. A run of one iteration (max_iterations 1, the
+// payload-range study's passes) is its own result and keeps the strict order (r_{k-1} of the
+// iteration). `parallel` takes every rate from the previous iteration (Jacobi; the first
+// iteration uses the FOCA guess rates) and submits every segment of the iteration before
+// awaiting any reply.
 //
 // Fixed point: takeoff_fuel_1 = guess (FOCA fuel flow per segment, or Options), then
 // takeoff_fuel_{n+1} = F_n + reserve(F_n); residual_n = (F_n + R_n - takeoff_fuel_n) /
