@@ -17,6 +17,9 @@
 set -uo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 bin=${1:-$root/build/bin}
+# Absolute: the hosts' processes start through nsenter, whose working directory may differ.
+bin=$(cd "$bin" && pwd) || { echo "hosts_sweep: no binary directory ${1:-}" >&2; exit 1; }
+failed=0
 domain=${BENCH_DOMAIN:-25}
 runs=${HOSTS_SWEEP_RUNS:-2}
 schedule=${HOSTS_SWEEP_SCHEDULE:-sequential}
@@ -88,6 +91,7 @@ for replicas in 1 2; do
       echo "$replicas replica(s), $schedule schedule, run $run: 200 missions in $t s"
     else
       echo "$replicas replica(s), run $run: the sweep failed: $(tail -3 "$work/$ns.out")" >&2
+      failed=1
     fi
     stop_all
     echo "  CPU:${cpu_report%,}"
@@ -97,3 +101,4 @@ done
 echo "medians: 1 replica ${med[1]:-?} s, 2 replicas ${med[2]:-?} s"
 python3 -c 'import sys; a, b = float(sys.argv[1]), float(sys.argv[2]); print(f"speed-up {a / b:.2f}x")' \
   "${med[1]:-0}" "${med[2]:-1}" 2>/dev/null || true
+exit $failed

@@ -223,6 +223,60 @@ TEST(MissionRunner, MassOfEachSegmentIsTakeoffMassLessFuelBurntBeforeIt) {
   }
 }
 
+TEST(MissionRunner, AOneIterationRunIsTheStrictSequentialOrderWhateverTheSchedule) {
+  // A one-iteration run (the sweep's take-off fuel axis, the payload-range passes) is its own
+  // result: its masses from its own rates. The parallel schedule's would come from the FOCA
+  // guess (kilograms off by the end of the mission), so it runs the strict order too.
+  const auto profile = StandardProfile();
+  const auto& s = profile.segments;
+  std::map<Schedule, MissionResult> one;
+  for (auto schedule : {Schedule::kSequential, Schedule::kParallel}) {
+    FakePorts fakes;
+    auto opt = BaseOptions();
+    opt.schedule = schedule;
+    opt.max_iterations = 1;
+    opt.initial_takeoff_fuel_kg = 120.0;
+    one[schedule] = RunMission("standard", profile, fakes.ports(), opt);
+    const auto& r = one[schedule];
+    SCOPED_TRACE(ScheduleName(schedule));
+    ASSERT_EQ(r.segments.size(), s.size()) << r.message;
+    EXPECT_EQ(r.iterations, 1);
+    EXPECT_EQ(r.provenance.schedule, "sequential");
+    std::vector<double> rates;
+    for (const auto& rec : r.segments) rates.push_back(rec.total_fuel_flow_kg_per_s);
+    for (size_t k = 0; k < s.size(); ++k) {
+      EXPECT_NEAR(r.segments[k].aum_kg, 2200.0 + 120.0 - Burnt(s, rates, k), 1e-9) << k;
+    }
+  }
+  const auto& a = one.at(Schedule::kSequential);
+  const auto& b = one.at(Schedule::kParallel);
+  EXPECT_EQ(a.fuel_burn_kg, b.fuel_burn_kg);
+  for (size_t k = 0; k < s.size(); ++k) EXPECT_EQ(a.segments[k].aum_kg, b.segments[k].aum_kg) << k;
+}
+
+TEST(MissionRunner, AFirstIterationClosesTheFixedPointOnlyInAOneIterationRun) {
+  // Started at the converged take-off fuel, the first iteration's residual is within the
+  // tolerance, but its masses came from predicted rates (r_{k-2}): one more iteration follows.
+  // (The parallel schedule's first pass, masses from the FOCA guess, is 2.7e-4 off here: not
+  // within the tolerance in the first place.)
+  const auto profile = StandardProfile();
+  for (auto schedule : {Schedule::kSequential}) {
+    SCOPED_TRACE(ScheduleName(schedule));
+    auto opt = BaseOptions();
+    opt.schedule = schedule;
+    FakePorts first_fakes;
+    const auto first = RunMission("standard", profile, first_fakes.ports(), opt);
+    ASSERT_TRUE(first.converged) << first.message;
+    FakePorts fakes;
+    opt.initial_takeoff_fuel_kg = first.takeoff_fuel_kg;
+    const auto r = RunMission("standard", profile, fakes.ports(), opt);
+    ASSERT_TRUE(r.converged) << r.message;
+    ASSERT_EQ(r.history.size(), 2u);
+    EXPECT_LE(std::abs(r.history[0].residual), opt.tolerance);
+    EXPECT_LE(Rel(r.fuel_burn_kg, first.fuel_burn_kg), opt.tolerance);
+  }
+}
+
 TEST(MissionRunner, IdleSegmentsSkipTrimAndShareTheIdlePower) {
   const auto profile = StandardProfile();
   FakePorts fakes;

@@ -227,7 +227,11 @@ class Runner {
  public:
   Runner(const std::string& name, const MissionProfile& profile, const MissionPorts& ports,
          const MissionRunOptions& options)
-      : profile_(profile), segs_(profile.segments), ports_(ports), opt_(options) {
+      : profile_(profile),
+        segs_(profile.segments),
+        ports_(ports),
+        opt_(options),
+        schedule_(options.max_iterations == 1 ? Schedule::kSequential : options.schedule) {
     result_.mission = name;
     n_ = segs_.size();
     engines_ = opt_.aircraft.engine_count;
@@ -243,7 +247,7 @@ class Runner {
     result_.range_km = profile_.range_m / 1000.0;
     result_.engine_count = engines_;
     result_.reserve_policy = opt_.reserve.Describe();
-    result_.provenance.schedule = ScheduleName(opt_.schedule);
+    result_.provenance.schedule = ScheduleName(schedule_);
     result_.provenance.tolerance = opt_.tolerance;
     if (n_ == 0) {
       result_.status = MissionStatus::kFailure;
@@ -862,7 +866,7 @@ class Runner {
       trim_points_ = 0;
       engine_points_ = 0;
       used_takeoff_fuel = takeoff_fuel;
-      const bool ok = opt_.schedule == Schedule::kSequential
+      const bool ok = schedule_ == Schedule::kSequential
                           ? IterateSequential(iteration, takeoff_fuel, prev_rates, st)
                           : IterateParallel(iteration, takeoff_fuel, prev_rates, prev, st);
       result_.iterations = iteration;
@@ -883,7 +887,10 @@ class Runner {
       it.trim_points = trim_points_;
       it.engine_points = engine_points_;
       result_.history.push_back(it);
-      if (std::abs(it.residual) <= opt_.tolerance) {
+      // A first iteration's masses came from predicted rates (the FOCA guess; the sequential
+      // schedule's r_{k-2}), unless the run has that one iteration (the strict order): it closes
+      // the fixed point only in a one-iteration run, else one more iteration follows.
+      if (std::abs(it.residual) <= opt_.tolerance && (iteration > 1 || opt_.max_iterations == 1)) {
         converged = true;
         break;
       }
@@ -1237,6 +1244,9 @@ class Runner {
   const std::vector<Segment>& segs_;
   MissionPorts ports_;
   const MissionRunOptions& opt_;
+  /// opt_.schedule; a one-iteration run is the strict sequential order whatever the schedule
+  /// (its masses need its own rates: the parallel schedule's would be the FOCA guess's).
+  const Schedule schedule_;
   MissionResult result_;
   size_t n_ = 0;
   int engines_ = 2;

@@ -25,7 +25,9 @@
 // payload-range study's passes) is its own result and keeps the strict order (r_{k-1} of the
 // iteration). `parallel` takes every rate from the previous iteration (Jacobi; the first
 // iteration uses the FOCA guess rates) and submits every segment of the iteration before
-// awaiting any reply.
+// awaiting any reply; a one-iteration run has no previous iteration and runs the strict
+// sequential order (provenance.schedule says so). A first iteration's masses come from predicted
+// rates: it closes the fixed point only in a one-iteration run (else one more iteration follows).
 //
 // Fixed point: takeoff_fuel_1 = guess (FOCA fuel flow per segment, or Options), then
 // takeoff_fuel_{n+1} = F_n + reserve(F_n); residual_n = (F_n + R_n - takeoff_fuel_n) /
