@@ -129,18 +129,26 @@ class Model:
                 yield from mission()
 
         def mission():
-            if a.schedule == "sequential":
+            if a.schedule == "sequential" or a.iterations == 1:
                 # Per flight segment k one wave: trim k beside engine k - 1 (the mass one segment
-                # behind, docs/models/mission.md); the idle points (engine - trim points) once
-                # per run, in batches of 16 beside the first trim.
+                # behind, docs/models/mission.md); a one-iteration run (the payload-range passes)
+                # is the strict order whatever the schedule: trim k, then engine k. The idle
+                # points (engine - trim points) once per run, in batches of 16 beside the first
+                # trim.
+                strict = a.iterations == 1
                 flights = int(round(a.trim_points / a.iterations))
                 idle = max(0, int(round(a.engine_points - a.trim_points)))
                 idle_wave = [("engine", min(16, idle - i)) for i in range(0, idle, 16)]
                 for it in range(a.iterations):
                     for j in range(flights):
-                        wave = [("trim", 1)] + ([("engine", 1)] if j > 0 else [])
-                        yield wave + (idle_wave if it == 0 and j == 0 else [])
-                    yield [("engine", 1)]
+                        first = idle_wave if it == 0 and j == 0 else []
+                        if strict:
+                            yield [("trim", 1)] + first
+                            yield [("engine", 1)]
+                        else:
+                            yield [("trim", 1)] + ([("engine", 1)] if j > 0 else []) + first
+                    if not strict:
+                        yield [("engine", 1)]
             else:
                 for _ in range(a.iterations):
                     batches = max(1, round(a.trim_points / a.iterations / 16))
