@@ -407,7 +407,8 @@ class Runner {
     std::vector<EngineQuery> unique;
     for (size_t k = 0; k < n_; ++k) {
       if (!IsIdle(segs_[k])) continue;
-      EngineQuery q = MakeEngineQuery(segs_[k], IdlePowerPerEngine(segs_[k]), opt_.isa_deviation_K, {});
+      EngineQuery q =
+          MakeEngineQuery(segs_[k], IdlePowerPerEngine(segs_[k]), opt_.isa_deviation_K, {});
       size_t u = 0;
       while (u < unique.size() &&
              !(unique[u].shaft_power_W == q.shaft_power_W && unique[u].altitude_m == q.altitude_m &&
@@ -420,8 +421,9 @@ class Runner {
     const size_t batch = static_cast<size_t>(opt_.batch_points);
     for (size_t i = 0; i < unique.size(); i += batch) {
       IdleBatch b;
-      std::vector<EngineQuery> q(unique.begin() + static_cast<std::ptrdiff_t>(i),
-                                 unique.begin() + static_cast<std::ptrdiff_t>(std::min(unique.size(), i + batch)));
+      std::vector<EngineQuery> q(
+          unique.begin() + static_cast<std::ptrdiff_t>(i),
+          unique.begin() + static_cast<std::ptrdiff_t>(std::min(unique.size(), i + batch)));
       b.count = q.size();
       engine_points_ += static_cast<int>(q.size());
       try {
@@ -447,13 +449,15 @@ class Runner {
   const EngineAnswer* IdleAnswer(size_t k, int iteration) {
     const auto pk = idle_point_of_.find(k);
     if (pk == idle_point_of_.end()) {
-      PortFailure(static_cast<int>(k), iteration, "engine", "no idle engine request for the segment");
+      PortFailure(static_cast<int>(k), iteration, "engine",
+                  "no idle engine request for the segment");
       return nullptr;
     }
     const size_t u = pk->second;
     while (u >= idle_answers_.size()) {
       if (idle_pending_.empty()) {
-        PortFailure(static_cast<int>(k), iteration, "engine", "no idle engine request for the segment");
+        PortFailure(static_cast<int>(k), iteration, "engine",
+                    "no idle engine request for the segment");
         return nullptr;
       }
       IdleBatch b = std::move(idle_pending_.front());
@@ -483,8 +487,8 @@ class Runner {
   /// k - 1 awaited and checked while trim k computes; trim k awaited and checked; engine k
   /// submitted (warm start: engine k - 1). The engine round trip is off the critical path; the
   /// checks stay in segment order. Strict (max_iterations 1): engine k - 1 awaited first.
-  bool IterateSequential(int iteration, double takeoff_fuel_kg, const std::vector<double>& prev_rates,
-                         std::vector<SegState>& st) {
+  bool IterateSequential(int iteration, double takeoff_fuel_kg,
+                         const std::vector<double>& prev_rates, std::vector<SegState>& st) {
     // A run of one iteration (the payload-range study's passes) is its own result: strict.
     const bool lag = opt_.max_iterations > 1;
     std::vector<double> r = prev_rates;  // r[k - 1] predicted until engine k - 1 is in
@@ -558,9 +562,8 @@ class Runner {
       // iteration 1 the rate of segment k - 2 (the FOCA guess for k = 1).
       if (lag && iteration == 1 && k >= 2 && engines_in == k - 1) r[k - 1] = r[k - 2];
       // F(tau_{k-1}): exact when engine k - 1 is in, else with the predicted r[k - 1].
-      const double cum_mid_prev = k == 0 || engines_in == k
-                                      ? cum_exact
-                                      : CumulativeAtMid(segs_, r, k - 1, cum_exact);
+      const double cum_mid_prev =
+          k == 0 || engines_in == k ? cum_exact : CumulativeAtMid(segs_, r, k - 1, cum_exact);
       s.aum_kg = Aum(k, takeoff_fuel_kg, BurntBefore(segs_, r, k, cum_mid_prev));
       std::future<std::vector<TrimAnswer>> trim_fut;
       if (!IsIdle(segs_[k])) {
@@ -601,8 +604,8 @@ class Runner {
       pending.active = true;
       if (!IsIdle(segs_[k])) {
         try {
-          pending.fut = ports_.engine->Submit({MakeEngineQuery(
-              segs_[k], s.per_engine_power_W, opt_.isa_deviation_K, engine_ws)});
+          pending.fut = ports_.engine->Submit(
+              {MakeEngineQuery(segs_[k], s.per_engine_power_W, opt_.isa_deviation_K, engine_ws)});
         } catch (const std::exception& ex) {
           PortFailure(static_cast<int>(k), iteration, "engine", ex.what());
           return false;
@@ -924,7 +927,8 @@ class Runner {
         result_.status = MissionStatus::kInfeasible;
         result_.message = "infeasible at segment " + std::to_string(result_.infeasible->segment) +
                           ": " + result_.infeasible->what;
-        if (!result_.infeasible->reason.empty()) result_.message += " (" + result_.infeasible->reason + ")";
+        if (!result_.infeasible->reason.empty())
+          result_.message += " (" + result_.infeasible->reason + ")";
       }
       return;
     }
