@@ -5,11 +5,22 @@ include(GoogleTest)
 set(HECTOR_TEST_PID_DIR ${PROJECT_BINARY_DIR}/test-pids)
 file(MAKE_DIRECTORY ${HECTOR_TEST_PID_DIR})
 
+# The source tree's path reaches the tests through one function (support/test_paths.hpp), and the
+# binary and pid directories are private to the support library: absolute paths of a clone in the
+# compile definitions of every test made those translation units miss ccache in another clone.
+add_library(hector_test_source_dir STATIC support/source_dir.cpp)
+target_compile_definitions(hector_test_source_dir
+  PRIVATE HECTOR_TEST_SOURCE_DIR_PATH="${PROJECT_SOURCE_DIR}"
+  INTERFACE "HECTOR_SOURCE_DIR=hector_test_source_dir()")
+target_compile_options(hector_test_source_dir
+  INTERFACE -include ${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.hpp)
+hector_target_warnings(hector_test_source_dir)
+
 add_library(hector_test_support STATIC support/process.cpp support/include_checker.cpp)
 target_include_directories(hector_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_compile_definitions(hector_test_support PUBLIC
+target_link_libraries(hector_test_support PUBLIC hector_test_source_dir)
+target_compile_definitions(hector_test_support PRIVATE
   HECTOR_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-  HECTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HECTOR_TEST_PID_DIR_DEFAULT="${HECTOR_TEST_PID_DIR}")
 hector_target_warnings(hector_test_support)
 
