@@ -204,9 +204,10 @@ struct JobClient::Impl {
 
   /// Read-only: the last progress sample of `job`. A fresh participant first has to discover the
   /// orchestrators' progress writers (on a secure bus: authenticate them too) and receive their
-  /// history, so this waits for the job until a progress writer has been matched for 1 s (its
-  /// history arrives right after the match), at most 10 s in all. A fixed 2 s from the start was
-  /// too short for DDS Security's handshakes (SecureBus.Roles: "no job … in the progress topic").
+  /// history, so this waits for the job until a progress writer has been matched for 5 s, at most
+  /// 10 s in all. A fixed 2 s from the start was too short for DDS Security's handshakes, and so
+  /// was 1 s after the match once in a loaded suite (SecureBus.Roles: "no job … in the progress
+  /// topic"; on a secure bus the history can follow the match by the crypto token exchange).
   std::optional<JobStatus> Latest(const std::string& job) {
     using Clock = std::chrono::steady_clock;
     const auto cap = Clock::now() + std::chrono::seconds(10);
@@ -214,7 +215,7 @@ struct JobClient::Impl {
     while (latest.count(job) == 0) {
       const auto now = Clock::now();
       if (now >= cap) break;
-      if (first_writer_at && now - *first_writer_at >= std::chrono::seconds(1)) break;
+      if (first_writer_at && now - *first_writer_at >= std::chrono::seconds(5)) break;
       cv.wait_for(lock, std::chrono::milliseconds(50));
     }
     auto it = latest.find(job);
