@@ -217,9 +217,9 @@ set_tests_properties(unit.DependencyRule.CMakeRejectsCoreLinkingMiddleware PROPE
 # tests/validation/support/expected_deviation.hpp): no validation case skips on a miss.
 add_library(hector_validation_support STATIC validation/support/expected_deviation.cpp)
 target_include_directories(hector_validation_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/validation/support)
-target_link_libraries(hector_validation_support PUBLIC GTest::gtest)
+target_link_libraries(hector_validation_support PUBLIC GTest::gtest PRIVATE hector_test_source_dir)
 target_compile_definitions(hector_validation_support PRIVATE
-  HECTOR_EXPECTED_DEVIATIONS_FILE="${CMAKE_CURRENT_SOURCE_DIR}/validation/expected_deviations.csv")
+  "HECTOR_EXPECTED_DEVIATIONS_FILE=(std::string(HECTOR_SOURCE_DIR) + \"/tests/validation/expected_deviations.csv\")")
 hector_target_warnings(hector_validation_support)
 hector_gtest(expected_deviation_test unit SOURCES validation/support/expected_deviation_test.cpp
              LIBS hector_validation_support)

@@ -7,10 +7,12 @@ hector_gtest(engine_gas_test unit SOURCES gas_properties_test.cpp LIBS hector_en
 hector_gtest(engine_map_test unit SOURCES component_map_test.cpp
              LIBS hector_engine_core nlohmann_json::nlohmann_json)
 
+# Expressions over HECTOR_SOURCE_DIR (tests/support/test_paths.hpp), not a clone's absolute path,
+# which would make these translation units miss ccache in every other clone.
 set(hector_engine_files
-  HECTOR_C20B_FILE="${PROJECT_SOURCE_DIR}/data/engines/allison-250-c20b.textproto"
-  HECTOR_PYCYCLE_FILE="${PROJECT_SOURCE_DIR}/data/engines/pycycle-single-spool.textproto"
-  HECTOR_DATA_ENGINES_DIR="${PROJECT_SOURCE_DIR}/data/engines")
+  "HECTOR_C20B_FILE=(std::string(HECTOR_SOURCE_DIR) + \"/data/engines/allison-250-c20b.textproto\")"
+  "HECTOR_PYCYCLE_FILE=(std::string(HECTOR_SOURCE_DIR) + \"/data/engines/pycycle-single-spool.textproto\")"
+  "HECTOR_DATA_ENGINES_DIR=(std::string(HECTOR_SOURCE_DIR) + \"/data/engines\")")
 
 hector_gtest(engine_cycle_test unit TIMEOUT 120 SOURCES engine_cycle_test.cpp
              LIBS hector_engine_config hector_engine_core)
