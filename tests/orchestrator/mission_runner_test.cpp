@@ -150,6 +150,18 @@ TEST(MissionRunner, TotalsEqualTheClosedFormTrapezoid) {
   EXPECT_DOUBLE_EQ(r.range_km, profile.range_m / 1000.0);
 }
 
+/// The loop's first-guess rates of BaseOptions' aircraft: the FOCA fuel flow of both engines at
+/// idle power (20 % of 313 kW shared) or at 65 % of the FOCA maximum power (313 kW).
+std::vector<double> FocaGuessRates(const MissionProfile& profile) {
+  const double max_hp = 313e3 / units::kWattsPerHorsepower;
+  std::vector<double> guess;
+  for (const auto& s : profile.segments) {
+    const double p_hp = s.kind == SegmentKind::kGroundIdle ? 0.2 * max_hp / 2.0 : 0.65 * max_hp;
+    guess.push_back(2.0 * foca::FuelFlow_kg_per_s(p_hp, max_hp));
+  }
+  return guess;
+}
+
 /// F(tau_k) over midpoint rates r (mission_runner.hpp).
 double CumulativeAt(const std::vector<Segment>& s, const std::vector<double>& r, size_t k) {
   double f = r[0] * (Mid(s[0]) - s[0].t_start_s);
@@ -165,12 +177,7 @@ double Burnt(const std::vector<Segment>& s, const std::vector<double>& r, size_t
 TEST(MissionRunner, MassOfEachSegmentIsTakeoffMassLessFuelBurntBeforeIt) {
   const auto profile = StandardProfile();
   const auto& s = profile.segments;
-  const double max_hp = 313e3 / units::kWattsPerHorsepower;
-  std::vector<double> guess;  // the FOCA guess rates (FirstGuessComesFromFocaFuelFlow)
-  for (const auto& seg : s) {
-    const double p_hp = seg.kind == SegmentKind::kGroundIdle ? 0.2 * max_hp / 2.0 : 0.65 * max_hp;
-    guess.push_back(2.0 * foca::FuelFlow_kg_per_s(p_hp, max_hp));
-  }
+  const std::vector<double> guess = FocaGuessRates(profile);
   for (auto schedule : {Schedule::kSequential, Schedule::kParallel}) {
     SCOPED_TRACE(ScheduleName(schedule));
     FakePorts fakes;
@@ -336,12 +343,7 @@ TEST(MissionRunner, FirstGuessComesFromFocaFuelFlow) {
   auto opt = BaseOptions();
   const auto r = RunMission("standard", profile, fakes.ports(), opt);
   ASSERT_FALSE(r.history.empty());
-  const double max_hp = 313e3 / units::kWattsPerHorsepower;
-  std::vector<double> guess;
-  for (const auto& s : profile.segments) {
-    const double p_hp = s.kind == SegmentKind::kGroundIdle ? 0.2 * max_hp / 2.0 : 0.65 * max_hp;
-    guess.push_back(2.0 * foca::FuelFlow_kg_per_s(p_hp, max_hp));
-  }
+  const std::vector<double> guess = FocaGuessRates(profile);
   EXPECT_NEAR(r.history.front().takeoff_fuel_kg, Trapezoid(profile, guess), 1e-9);
 }
 

@@ -231,7 +231,8 @@ class Runner {
         segs_(profile.segments),
         ports_(ports),
         opt_(options),
-        schedule_(options.max_iterations == 1 ? Schedule::kSequential : options.schedule) {
+        single_pass_(options.max_iterations == 1),
+        schedule_(single_pass_ ? Schedule::kSequential : options.schedule) {
     result_.mission = name;
     n_ = segs_.size();
     engines_ = opt_.aircraft.engine_count;
@@ -478,6 +479,26 @@ class Runner {
     return &idle_answers_[u];
   }
 
+  /// The one answer of a one-point request into `out`; false after a port failure (reported,
+  /// naming segment `k`).
+  template <class Answer>
+  bool TakeOne(std::future<std::vector<Answer>>& fut, size_t k, int iteration, const char* port,
+               Answer& out) {
+    std::vector<Answer> a;
+    try {
+      a = fut.get();
+    } catch (const std::exception& e) {
+      PortFailure(static_cast<int>(k), iteration, port, e.what());
+      return false;
+    }
+    if (a.size() != 1) {
+      PortFailure(static_cast<int>(k), iteration, port, "expected 1 answer");
+      return false;
+    }
+    out = std::move(a[0]);
+    return true;
+  }
+
   // ---------------------------------------------------------------- schedules
   /// Sequential (Gauss–Seidel in time; mission_runner.hpp). Returns false if the run stopped.
   ///
@@ -490,12 +511,11 @@ class Runner {
   bool IterateSequential(int iteration, double takeoff_fuel_kg,
                          const std::vector<double>& prev_rates, std::vector<SegState>& st) {
     // A run of one iteration (the payload-range study's passes) is its own result: strict.
-    const bool lag = opt_.max_iterations > 1;
+    const bool lag = !single_pass_;
     std::vector<double> r = prev_rates;  // r[k - 1] predicted until engine k - 1 is in
     std::vector<double> trim_ws;
     std::vector<double> engine_ws;
-    size_t engines_in = 0;   // segments 0 .. engines_in - 1 have their engine answer
-    double cum_exact = 0.0;  // F(tau_{engines_in - 1})
+    double cum_exact = 0.0;  // F(tau_j), j the last segment whose engine answer is in
     if (!SubmitIdle(iteration)) return false;
     struct Pending {
       size_t k = 0;
@@ -512,19 +532,8 @@ class Runner {
         const EngineAnswer* idle = IdleAnswer(k, iteration);
         if (idle == nullptr) return false;
         s.engine = *idle;
-      } else {
-        std::vector<EngineAnswer> e;
-        try {
-          e = pending.fut.get();
-        } catch (const std::exception& ex) {
-          PortFailure(static_cast<int>(k), iteration, "engine", ex.what());
-          return false;
-        }
-        if (e.size() != 1) {
-          PortFailure(static_cast<int>(k), iteration, "engine", "expected 1 answer");
-          return false;
-        }
-        s.engine = std::move(e[0]);
+      } else if (!TakeOne(pending.fut, k, iteration, "engine", s.engine)) {
+        return false;
       }
       s.evaluated = true;
       if (!CheckEngine(k, s, iteration)) return Stop(k);
@@ -532,7 +541,6 @@ class Runner {
       s.fuel_rate_kg_per_s = engines_ * s.engine.fuel_flow_kg_per_s;
       r[k] = s.fuel_rate_kg_per_s;
       cum_exact = CumulativeAtMid(segs_, r, k, cum_exact);
-      engines_in = k + 1;
       if (opt_.on_segment) {
         SegmentRecord rec = FlightRecord(k, s);
         rec.cumulative_fuel_kg = cum_exact;
@@ -558,12 +566,12 @@ class Runner {
       if (!lag && !finish_engine()) return false;
       auto& s = st[k];
       s = SegState{};
-      // The prediction of r[k - 1]: the previous iteration's (in r since the start), in
-      // iteration 1 the rate of segment k - 2 (the FOCA guess for k = 1).
-      if (lag && iteration == 1 && k >= 2 && engines_in == k - 1) r[k - 1] = r[k - 2];
+      // Engine k - 1 still pending: r[k - 1] is its prediction, the previous iteration's (in r
+      // since the start), in iteration 1 the rate of segment k - 2 (the FOCA guess for k = 1).
+      if (pending.active && iteration == 1 && k >= 2) r[k - 1] = r[k - 2];
       // F(tau_{k-1}): exact when engine k - 1 is in, else with the predicted r[k - 1].
       const double cum_mid_prev =
-          k == 0 || engines_in == k ? cum_exact : CumulativeAtMid(segs_, r, k - 1, cum_exact);
+          pending.active ? CumulativeAtMid(segs_, r, k - 1, cum_exact) : cum_exact;
       s.aum_kg = Aum(k, takeoff_fuel_kg, BurntBefore(segs_, r, k, cum_mid_prev));
       std::future<std::vector<TrimAnswer>> trim_fut;
       if (!IsIdle(segs_[k])) {
@@ -581,20 +589,7 @@ class Runner {
         abandon(trim_fut);
         return false;
       }
-      if (!IsIdle(segs_[k])) {
-        std::vector<TrimAnswer> a;
-        try {
-          a = trim_fut.get();
-        } catch (const std::exception& e) {
-          PortFailure(static_cast<int>(k), iteration, "trim", e.what());
-          return false;
-        }
-        if (a.size() != 1) {
-          PortFailure(static_cast<int>(k), iteration, "trim", "expected 1 answer");
-          return false;
-        }
-        s.trim = std::move(a[0]);
-      }
+      if (!IsIdle(segs_[k]) && !TakeOne(trim_fut, k, iteration, "trim", s.trim)) return false;
       ApplyTrim(k, s);
       if (!CheckTrim(k, s, iteration)) return Stop(k);
       if (!IsIdle(segs_[k])) trim_ws = s.trim.warm_start;
@@ -893,7 +888,7 @@ class Runner {
       // A first iteration's masses came from predicted rates (the FOCA guess; the sequential
       // schedule's r_{k-2}), unless the run has that one iteration (the strict order): it closes
       // the fixed point only in a one-iteration run, else one more iteration follows.
-      if (std::abs(it.residual) <= opt_.tolerance && (iteration > 1 || opt_.max_iterations == 1)) {
+      if (std::abs(it.residual) <= opt_.tolerance && (iteration > 1 || single_pass_)) {
         converged = true;
         break;
       }
@@ -1248,8 +1243,11 @@ class Runner {
   const std::vector<Segment>& segs_;
   MissionPorts ports_;
   const MissionRunOptions& opt_;
-  /// opt_.schedule; a one-iteration run is the strict sequential order whatever the schedule
-  /// (its masses need its own rates: the parallel schedule's would be the FOCA guess's).
+  /// max_iterations 1: the run's one iteration is its result (payload-range passes, the sweep's
+  /// take-off fuel axis), so its masses must come from its own rates.
+  const bool single_pass_;
+  /// opt_.schedule; a single pass is the strict sequential order whatever the schedule (the
+  /// parallel schedule's masses would be the FOCA guess's).
   const Schedule schedule_;
   MissionResult result_;
   size_t n_ = 0;
